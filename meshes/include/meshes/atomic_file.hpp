@@ -1,0 +1,33 @@
+// Atomic output: every file of a command is written to a temporary sibling and renamed into place
+// only when all of them are complete, so an error never leaves a half-written output behind.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace meshes {
+
+/// Collects the outputs of one command; `commit()` moves them all into place.
+/// Destroying an uncommitted set removes its temporary files.
+class AtomicOutputs {
+ public:
+  AtomicOutputs() = default;
+  AtomicOutputs(const AtomicOutputs&) = delete;
+  AtomicOutputs& operator=(const AtomicOutputs&) = delete;
+  ~AtomicOutputs();
+
+  /// Writes `path` (through a temporary file) with `writer`; throws IoError when it cannot.
+  void write(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer);
+  void commit();
+
+ private:
+  struct Pending {
+    std::filesystem::path temporary, target;
+  };
+  std::vector<Pending> pending_;
+};
+
+}  // namespace meshes

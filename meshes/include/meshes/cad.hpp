@@ -1,0 +1,36 @@
+// CAD meshes: import through assimp, then clip at z = 0, repair, orient outward and remesh with
+// CGAL. CGAL's headers are heavy: they stay inside cad_cgal.cpp behind this interface.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "meshes/mesh.hpp"
+#include "meshes/substructure.hpp"
+
+namespace meshes {
+
+struct TriangleSoup {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// Every triangle of every mesh in a file assimp reads (STL, OBJ, PLY, glTF, OFF, ...), in the file's units.
+TriangleSoup import_triangles(const std::filesystem::path& path);
+
+struct CadProcessing {
+  double panel_size = 1.0;
+  std::string label;  ///< names the mesh in error messages
+};
+
+/// Repairs (duplicate vertices, degenerate faces), checks that the hull is closed below z = 0,
+/// clips at z = 0, orients normals out of the body and remeshes isotropically to `panel_size`.
+PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settings);
+
+/// The wetted mesh of a `file` component: .gdf taken as it is, any other format processed.
+PanelMesh panel_file_component(const FileGeometry& file, const Component& component);
+
+}  // namespace meshes

@@ -1,0 +1,67 @@
+// Panel mesh of the wetted surface: flat constant-strength panels (triangles and quadrilaterals).
+// Units: metres. Frame: global, origin on the mean water level, z up (DESIGN §3).
+// Normals point out of the body, into the water: vertices run counterclockwise seen from the water,
+// as in WAMIT's .gdf files.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace meshes {
+
+/// The symmetry planes a stored mesh is reduced by (WAMIT: ISY = xz-plane y = 0, ISX = yz-plane x = 0).
+struct SymmetryPlanes {
+  bool xz = false;  ///< y -> -y; WAMIT ISY = 1
+  bool yz = false;  ///< x -> -x; WAMIT ISX = 1
+  int count() const { return (xz ? 2 : 1) * (yz ? 2 : 1); }
+  bool any() const { return xz || yz; }
+  std::string name() const;
+};
+
+struct Panel {
+  std::array<int, 4> vertex{-1, -1, -1, -1};  ///< vertex[3] < 0 for a triangle
+  int component = 0;
+  bool is_triangle() const { return vertex[3] < 0; }
+  int vertex_count() const { return is_triangle() ? 3 : 4; }
+};
+
+struct PanelGeometry {
+  Eigen::Vector3d centroid;
+  Eigen::Vector3d normal;  ///< unit, out of the body into the water
+  double area = 0.0;
+};
+
+class PanelMesh {
+ public:
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Panel> panels;
+  std::vector<std::string> component_names;
+  SymmetryPlanes symmetry;  ///< planes the stored panels are reduced by; none for a whole mesh
+
+  std::size_t panel_count() const { return panels.size(); }
+  int component_count() const { return static_cast<int>(component_names.size()); }
+  PanelGeometry geometry(std::size_t panel) const;
+  Eigen::Vector3d vertex(std::size_t panel, int corner) const {
+    return vertices[panels[panel].vertex[corner]];
+  }
+  /// Calls `visit(a, b, c)` for each flat triangle of `panel` (a quad gives two).
+  void for_each_triangle(std::size_t panel,
+                         const std::function<void(const Eigen::Vector3d&, const Eigen::Vector3d&,
+                                                  const Eigen::Vector3d&)>& visit) const;
+  /// Appends `other`'s panels; its components follow this mesh's.
+  void append(const PanelMesh& other);
+  /// The mesh of one component (vertices renumbered).
+  PanelMesh component(int index) const;
+  /// The whole mesh, the stored panels mirrored about every plane in `symmetry`.
+  PanelMesh expanded() const;
+  /// Merges vertices closer than `tolerance` (metres); panels that collapse are dropped.
+  void weld(double tolerance = 1e-9);
+  void translate(const Eigen::Vector3d& offset);
+  /// Smallest and largest corner of the axis-aligned bounding box.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds() const;
+};
+
+}  // namespace meshes

@@ -1,0 +1,167 @@
+#include "meshes/config.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "meshes/error.hpp"
+
+namespace meshes {
+
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return fmt::format("'{}'", node.Scalar());
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+std::string join_key(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(YAML::Node node, std::shared_ptr<const Source> source, std::string key_path)
+    : node_(std::move(node)), source_(std::move(source)), key_path_(std::move(key_path)) {}
+
+ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw IoError(fmt::format("cannot open '{}'", path.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    auto source = std::make_shared<const Source>(Source{path});
+    ConfigNode root(YAML::Load(text.str()), source, "");
+    if (!root.is_map()) root.fail("expected a YAML map at the top of the file");
+    return root;
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: invalid YAML: {}", path.string(), e.mark.line + 1, e.msg));
+  }
+}
+
+ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
+  try {
+    return ConfigNode(YAML::Load(text), std::make_shared<const Source>(Source{origin}), "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}: invalid YAML: {}", origin, e.msg));
+  }
+}
+
+std::string ConfigNode::where() const {
+  const auto mark = node_.Mark();
+  std::string location = source_->file.string();
+  if (mark.line >= 0) location += fmt::format(":{}", mark.line + 1);
+  return key_path_.empty() ? location : fmt::format("{}: {}", location, key_path_);
+}
+
+void ConfigNode::fail(const std::string& what) const {
+  throw InputError(fmt::format("{}: {}", where(), what));
+}
+
+void ConfigNode::allow_only(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  for (const auto& entry : node_) {
+    const auto key = entry.first.as<std::string>();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      ConfigNode at(entry.first, source_, key_path_);
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      at.fail(fmt::format("unknown key '{}' (expected one of: {})", key, list));
+    }
+  }
+}
+
+bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  const YAML::Node value = node_[key];
+  if (!value) fail(fmt::format("missing key '{}'", key));
+  return ConfigNode(value, source_, join_key(key_path_, key));
+}
+
+std::optional<ConfigNode> ConfigNode::optional_child(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+std::size_t ConfigNode::size() const {
+  if (!node_.IsSequence()) fail(fmt::format("expected a list, got {}", describe(node_)));
+  return node_.size();
+}
+
+ConfigNode ConfigNode::element(std::size_t index) const {
+  if (index >= size()) fail(fmt::format("has no element {}", index));
+  return ConfigNode(node_[index], source_, fmt::format("{}[{}]", key_path_, index));
+}
+
+double ConfigNode::as_number() const {
+  if (!node_.IsScalar()) fail(fmt::format("expected a number, got {}", describe(node_)));
+  std::string text = node_.Scalar();
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (text == "inf" || text == ".inf" || text == "infinity" || text == "+inf") {
+    return std::numeric_limits<double>::infinity();
+  }
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used != text.size() || std::isnan(value)) throw std::invalid_argument(text);
+    return value;
+  } catch (const std::exception&) {
+    fail(fmt::format("expected a number, got '{}'", node_.Scalar()));
+  }
+}
+
+std::string ConfigNode::as_string() const {
+  if (!node_.IsScalar()) fail(fmt::format("expected a text value, got {}", describe(node_)));
+  return node_.Scalar();
+}
+
+std::vector<double> ConfigNode::as_numbers() const {
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < size(); ++i) numbers.push_back(element(i).as_number());
+  return numbers;
+}
+
+Eigen::Vector3d ConfigNode::as_vector3() const {
+  if (!node_.IsSequence() || node_.size() != 3) {
+    fail(fmt::format("expected a list of 3 numbers [x, y, z], got {}", describe(node_)));
+  }
+  const auto n = as_numbers();
+  return {n[0], n[1], n[2]};
+}
+
+double ConfigNode::number_or(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+double ConfigNode::positive(const std::string& key) const {
+  const auto node = child(key);
+  const double value = node.as_number();
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    node.fail(fmt::format("expected a positive number, got {}", value));
+  }
+  return value;
+}
+
+std::string ConfigNode::string_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+
+Eigen::Vector3d ConfigNode::vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const {
+  return has(key) ? vector3(key) : fallback;
+}
+
+std::filesystem::path ConfigNode::path(const std::string& key) const {
+  const std::filesystem::path given = string(key);
+  if (given.is_absolute()) return given;
+  return source_->file.parent_path() / given;
+}
+
+}  // namespace meshes

@@ -1,0 +1,5 @@
+foreach(topic primitives hydrostatics cad mesh_io symmetry embree_queries substructure cli)
+  project_test(test_meshes_${topic} test_${topic}.cpp)
+  target_link_libraries(test_meshes_${topic} PRIVATE meshes fmt::fmt)
+endforeach()
+add_dependencies(test_meshes_cli meshes_cli)

@@ -1,0 +1,44 @@
+// Shared test helpers: substructures from inline YAML, relative errors, the shared-data path.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "meshes/config.hpp"
+#include "meshes/substructure.hpp"
+
+namespace test {
+
+inline meshes::Substructure substructure_from(const std::string& yaml) {
+  return meshes::parse_substructure(meshes::ConfigNode::load_string(yaml, "test.yaml"));
+}
+
+/// A one-component deep-water substructure around a geometry given as YAML flow text.
+inline meshes::Substructure single(const std::string& geometry, double panel_size,
+                                   const std::string& extra = "") {
+  return substructure_from("name: t\nwater: {depth: inf}\ncomponents:\n  - name: body\n    geometry: " + geometry +
+                           "\n    panel_size: " + std::to_string(panel_size) + "\n" + extra);
+}
+
+inline double relative_error(double value, double exact) { return std::abs(value - exact) / std::abs(exact); }
+
+inline std::filesystem::path source_dir() { return SOURCE_DIR; }
+
+/// ../shared/data beside the checkout, or empty when it is absent (tests then skip).
+inline std::filesystem::path shared_data() {
+  const std::filesystem::path p = SHARED_DATA_DIR;
+  return std::filesystem::is_directory(p) ? p : std::filesystem::path{};
+}
+
+/// A fresh empty directory for a test's files.
+inline std::filesystem::path scratch_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("howiwaes-test-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace test
