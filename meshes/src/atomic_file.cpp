@@ -16,12 +16,10 @@ AtomicOutputs::~AtomicOutputs() {
   }
 }
 
-void AtomicOutputs::write(const std::filesystem::path& path,
-                          const std::function<void(std::ostream&)>& writer) {
+void AtomicOutputs::write(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer) {
   const auto directory = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(directory)) {
-    throw IoError(fmt::format("cannot write '{}': directory '{}' does not exist", path.string(),
-                              directory.string()));
+    throw IoError(fmt::format("cannot write '{}': directory '{}' does not exist", path.string(), directory.string()));
   }
   auto temporary = path;
   temporary += fmt::format(".tmp{}", ::getpid());

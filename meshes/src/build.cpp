@@ -52,7 +52,10 @@ void hydrostatics_json(JsonWriter& json, const Hydrostatics& h) {
 
 std::string summary_json(const MeshSummary& s) {
   JsonWriter json;
-  json.begin_object().field("panels", s.panels).field("stored_panels", s.stored_panels).field("symmetry", s.symmetry.name());
+  json.begin_object()
+      .field("panels", s.panels)
+      .field("stored_panels", s.stored_panels)
+      .field("symmetry", s.symmetry.name());
   json.key("components").begin_array();
   for (std::size_t c = 0; c < s.components.size(); ++c) {
     json.begin_object().field("name", s.component_names[c]);
@@ -66,14 +69,15 @@ std::string summary_json(const MeshSummary& s) {
 }
 
 std::string summary_text(const MeshSummary& s, const std::string& title) {
-  std::string text = fmt::format("{}: {} panels ({} stored, symmetry {})\n", title, s.panels, s.stored_panels,
-                                 s.symmetry.name());
-  text += fmt::format("  {:<12} {:>7} {:>12} {:>26} {:>11} {:>11} {:>12} {:>12}\n", "component", "panels",
-                      "volume m3", "centre of buoyancy m", "Awp m2", "wetted m2", "Ixx_wp m4", "Iyy_wp m4");
+  std::string text =
+      fmt::format("{}: {} panels ({} stored, symmetry {})\n", title, s.panels, s.stored_panels, s.symmetry.name());
+  text += fmt::format("  {:<12} {:>7} {:>12} {:>26} {:>11} {:>11} {:>12} {:>12}\n", "component", "panels", "volume m3",
+                      "centre of buoyancy m", "Awp m2", "wetted m2", "Ixx_wp m4", "Iyy_wp m4");
   auto row = [&](const std::string& name, const Hydrostatics& h) {
-    text += fmt::format("  {:<12} {:>7} {:>12.3f} ({:>7.3f}, {:>7.3f}, {:>7.3f}) {:>11.3f} {:>11.3f} {:>12.5g} {:>12.5g}\n",
-                        name, h.panels, h.volume, h.cob.x(), h.cob.y(), h.cob.z(), h.waterplane_area, h.wetted_area,
-                        h.waterplane_ixx, h.waterplane_iyy);
+    text +=
+        fmt::format("  {:<12} {:>7} {:>12.3f} ({:>7.3f}, {:>7.3f}, {:>7.3f}) {:>11.3f} {:>11.3f} {:>12.5g} {:>12.5g}\n",
+                    name, h.panels, h.volume, h.cob.x(), h.cob.y(), h.cob.z(), h.waterplane_area, h.wetted_area,
+                    h.waterplane_ixx, h.waterplane_iyy);
   };
   for (std::size_t c = 0; c < s.components.size(); ++c) row(s.component_names[c], s.components[c]);
   if (s.components.size() > 1) row("total", s.total);
@@ -101,17 +105,28 @@ BuiltMesh build_mesh(const Substructure& substructure) {
   const SymmetryPlanes found = detect_symmetry(built.whole, substructure.reference_point);
   SymmetryPlanes used;
   switch (substructure.symmetry) {
-    case SymmetryRequest::Auto: used = found; break;
-    case SymmetryRequest::None: break;
-    case SymmetryRequest::XZ: used.xz = true; break;
-    case SymmetryRequest::YZ: used.yz = true; break;
-    case SymmetryRequest::Both: used = {true, true}; break;
+    case SymmetryRequest::Auto:
+      used = found;
+      break;
+    case SymmetryRequest::None:
+      break;
+    case SymmetryRequest::XZ:
+      used.xz = true;
+      break;
+    case SymmetryRequest::YZ:
+      used.yz = true;
+      break;
+    case SymmetryRequest::Both:
+      used = {true, true};
+      break;
   }
-  for (auto [wanted, has, plane] : {std::tuple{used.xz, found.xz, "xz (y = 0)"}, std::tuple{used.yz, found.yz, "yz (x = 0)"}}) {
+  for (auto [wanted, has, plane] :
+       {std::tuple{used.xz, found.xz, "xz (y = 0)"}, std::tuple{used.yz, found.yz, "yz (x = 0)"}}) {
     if (wanted && !has) {
-      throw InputError(fmt::format("{}: symmetry: the substructure is not symmetric about the {} plane "
-                                   "(geometry, panels and reference point must all be); use 'auto' or 'none'",
-                                   substructure.file.string(), plane));
+      throw InputError(
+          fmt::format("{}: symmetry: the substructure is not symmetric about the {} plane "
+                      "(geometry, panels and reference point must all be); use 'auto' or 'none'",
+                      substructure.file.string(), plane));
     }
   }
   built.stored = reduce_by_symmetry(built.whole, used);

@@ -61,10 +61,10 @@ PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settin
     if (!mesh.is_border(h)) continue;
     const auto a = mesh.point(mesh.source(h)), b = mesh.point(mesh.target(h));
     if (std::min(a.z(), b.z()) < -tolerance) {
-      throw GeometryError(fmt::format(
-          "{}: the mesh is not closed below the waterline: an open edge from ({:.4g}, {:.4g}, {:.4g}) to "
-          "({:.4g}, {:.4g}, {:.4g})",
-          settings.label, a.x(), a.y(), a.z(), b.x(), b.y(), b.z()));
+      throw GeometryError(
+          fmt::format("{}: the mesh is not closed below the waterline: an open edge from ({:.4g}, {:.4g}, {:.4g}) to "
+                      "({:.4g}, {:.4g}, {:.4g})",
+                      settings.label, a.x(), a.y(), a.z(), b.x(), b.y(), b.z()));
     }
   }
 

@@ -32,8 +32,8 @@ TriangleSoup import_triangles(const std::filesystem::path& path) {
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      soup.triangles.push_back({offset + int(face.mIndices[0]), offset + int(face.mIndices[1]),
-                                offset + int(face.mIndices[2])});
+      soup.triangles.push_back(
+          {offset + int(face.mIndices[0]), offset + int(face.mIndices[1]), offset + int(face.mIndices[2])});
     }
   }
   if (soup.triangles.empty()) throw InputError(fmt::format("mesh '{}' has no triangles", path.string()));
@@ -60,9 +60,10 @@ PanelMesh panel_file_component(const FileGeometry& file, const Component& compon
     mesh.component_names = {component.name};
     for (const auto& v : mesh.vertices) {
       if (v.z() > 1e-6) {
-        throw GeometryError(fmt::format("{}: component '{}': the .gdf mesh '{}' has a vertex above the waterline "
-                                        "at ({:.3f}, {:.3f}, {:.3f})",
-                                        component.where, component.name, file.path.string(), v.x(), v.y(), v.z()));
+        throw GeometryError(
+            fmt::format("{}: component '{}': the .gdf mesh '{}' has a vertex above the waterline "
+                        "at ({:.3f}, {:.3f}, {:.3f})",
+                        component.where, component.name, file.path.string(), v.x(), v.y(), v.z()));
       }
     }
     return mesh;
@@ -70,8 +71,8 @@ PanelMesh panel_file_component(const FileGeometry& file, const Component& compon
   TriangleSoup soup = import_triangles(file.path);
   for (auto& p : soup.points) p = place(p);
   PanelMesh mesh = process_cad_mesh(
-      soup, {component.panel_size, fmt::format("{}: component '{}' ('{}')", component.where, component.name,
-                                               file.path.string())});
+      soup, {component.panel_size,
+             fmt::format("{}: component '{}' ('{}')", component.where, component.name, file.path.string())});
   mesh.component_names = {component.name};
   return mesh;
 }

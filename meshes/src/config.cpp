@@ -60,9 +60,7 @@ std::string ConfigNode::where() const {
   return key_path_.empty() ? location : fmt::format("{}: {}", location, key_path_);
 }
 
-void ConfigNode::fail(const std::string& what) const {
-  throw InputError(fmt::format("{}: {}", where(), what));
-}
+void ConfigNode::fail(const std::string& what) const { throw InputError(fmt::format("{}: {}", where(), what)); }
 
 void ConfigNode::allow_only(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));

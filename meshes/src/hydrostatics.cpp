@@ -14,8 +14,7 @@ double triangle_mean(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 
 }  // namespace
 
-Hydrostatics compute_hydrostatics(const PanelMesh& stored, const Eigen::Vector3d& reference_point,
-                                  int component) {
+Hydrostatics compute_hydrostatics(const PanelMesh& stored, const Eigen::Vector3d& reference_point, int component) {
   const PanelMesh mesh = stored.symmetry.any() ? stored.expanded() : stored;
   Hydrostatics h;
   Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();  // ∮ x²/2 n_x, ∮ y²/2 n_y, ∮ z²/2 n_z
@@ -36,9 +35,12 @@ Hydrostatics compute_hydrostatics(const PanelMesh& stored, const Eigen::Vector3d
       h.waterplane_area -= s.z();
       wp_x -= s.z() * mid.x();
       wp_y -= s.z() * mid.y();
-      h.waterplane_ixx -= s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.y() - r.y()) * (p.y() - r.y()); });
-      h.waterplane_iyy -= s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.x() - r.x()) * (p.x() - r.x()); });
-      h.waterplane_ixy -= s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.x() - r.x()) * (p.y() - r.y()); });
+      h.waterplane_ixx -=
+          s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.y() - r.y()) * (p.y() - r.y()); });
+      h.waterplane_iyy -=
+          s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.x() - r.x()) * (p.x() - r.x()); });
+      h.waterplane_ixy -=
+          s.z() * triangle_mean(a, b, c, [&](const Eigen::Vector3d& p) { return (p.x() - r.x()) * (p.y() - r.y()); });
     });
   }
   h.volume = h.volume_xyz.z();

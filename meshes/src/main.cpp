@@ -1,7 +1,7 @@
 // meshes: the substructure's panel mesh for the BEM solver (build), and mesh file utilities.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 
 #include "meshes/atomic_file.hpp"

@@ -33,8 +33,7 @@ PanelGeometry PanelMesh::geometry(std::size_t panel) const {
 
 void PanelMesh::for_each_triangle(
     std::size_t panel,
-    const std::function<void(const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&)>& visit)
-    const {
+    const std::function<void(const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&)>& visit) const {
   const auto& p = panels[panel];
   visit(vertices[p.vertex[0]], vertices[p.vertex[1]], vertices[p.vertex[2]]);
   if (!p.is_triangle()) visit(vertices[p.vertex[0]], vertices[p.vertex[2]], vertices[p.vertex[3]]);
@@ -54,15 +53,14 @@ void PanelMesh::append(const PanelMesh& other) {
   component_names.insert(component_names.end(), other.component_names.begin(), other.component_names.end());
 }
 
-PanelMesh PanelMesh::component(int index) const {
+PanelMesh PanelMesh::select(const std::function<bool(std::size_t)>& keep) const {
   PanelMesh part;
-  part.component_names = {component_names.at(index)};
+  part.component_names = component_names;
   part.symmetry = symmetry;
   std::vector<int> renumber(vertices.size(), -1);
-  for (const auto& p : panels) {
-    if (p.component != index) continue;
-    Panel q = p;
-    q.component = 0;
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    if (!keep(i)) continue;
+    Panel q = panels[i];
     for (int& v : q.vertex) {
       if (v < 0) continue;
       if (renumber[v] < 0) {
@@ -73,6 +71,13 @@ PanelMesh PanelMesh::component(int index) const {
     }
     part.panels.push_back(q);
   }
+  return part;
+}
+
+PanelMesh PanelMesh::component(int index) const {
+  PanelMesh part = select([&](std::size_t i) { return panels[i].component == index; });
+  part.component_names = {component_names.at(index)};
+  for (auto& p : part.panels) p.component = 0;
   return part;
 }
 

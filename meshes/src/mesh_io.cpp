@@ -188,8 +188,8 @@ PanelMesh read_gdf(const std::filesystem::path& path, GdfHeader* header) {
   // Shared corners are written once per panel; weld them (1 µm) and detect triangles.
   mesh.weld(1e-6);
   if (mesh.panel_count() != panels) {
-    reader.fail(4, fmt::format("{} of its {} panels have fewer than 3 distinct vertices",
-                               panels - mesh.panel_count(), panels));
+    reader.fail(
+        4, fmt::format("{} of its {} panels have fewer than 3 distinct vertices", panels - mesh.panel_count(), panels));
   }
   if (header) *header = {ulen_grav[0], ulen_grav[1]};
   if (std::filesystem::exists(tags_path(path))) read_tags(tags_path(path), mesh);

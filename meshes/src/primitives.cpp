@@ -230,8 +230,11 @@ PanelMesh panel_box(const BoxGeometry& g, const Component& c) {
   }
   const Sizing sizing{c.panel_size, c.waterline_panel_size};
   std::vector<double> zs;
-  for (const auto& n : discretize_curve([&](double t) -> Eigen::Vector2d { return {0.0, z_top + t * (z_bottom - z_top)}; },
-                                        sizing)) {
+  for (const auto& n : discretize_curve(
+           [&](double t) -> Eigen::Vector2d {
+             return {0.0, z_top + t * (z_bottom - z_top)};
+           },
+           sizing)) {
     zs.push_back(n.y());
   }
   // Even counts put vertices on the box's own mid-planes (symmetry).
@@ -298,7 +301,8 @@ PanelMesh panel_primitive(const Component& component) {
         } else if constexpr (std::is_same_v<G, BoxGeometry>) {
           return panel_box(g, component);
         } else {
-          throw InputError(fmt::format("{}: component '{}' is a file, not a primitive", component.where, component.name));
+          throw InputError(
+              fmt::format("{}: component '{}' is a file, not a primitive", component.where, component.name));
         }
       },
       component.geometry);

@@ -22,9 +22,10 @@ RevolutionGeometry parse_profile(const ConfigNode& profile) {
     if (rz.size() != 2) point.fail("expected a point [radius, z]");
     if (rz[0] < 0.0) point.fail(fmt::format("radius must be >= 0, got {}", rz[0]));
     if (i > 0 && rz[1] > g.profile.back().y()) {
-      point.fail(fmt::format("profile is not monotonic: z = {} is above the previous point's z = {} "
-                             "(points go from top to keel)",
-                             rz[1], g.profile.back().y()));
+      point.fail(
+          fmt::format("profile is not monotonic: z = {} is above the previous point's z = {} "
+                      "(points go from top to keel)",
+                      rz[1], g.profile.back().y()));
     }
     g.profile.emplace_back(rz[0], rz[1]);
   }
@@ -59,8 +60,7 @@ Geometry parse_geometry(const ConfigNode& node) {
   }
   if (type == "box") {
     node.allow_only({"type", "length", "width", "z_top", "z_bottom"});
-    BoxGeometry box{node.positive("length"), node.positive("width"), node.number("z_top"),
-                    node.number("z_bottom")};
+    BoxGeometry box{node.positive("length"), node.positive("width"), node.number("z_top"), node.number("z_bottom")};
     require_top_above_bottom(node, box.z_top, box.z_bottom);
     return box;
   }
@@ -77,8 +77,8 @@ Geometry parse_geometry(const ConfigNode& node) {
     }
     return file;
   }
-  node.child("type").fail(fmt::format(
-      "unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere or file)", type));
+  node.child("type").fail(
+      fmt::format("unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere or file)", type));
 }
 
 Eigen::Vector3d unit_axis(const ConfigNode& joint) {
@@ -149,8 +149,8 @@ MassProperties parse_mass(const ConfigNode& node) {
 }
 
 Component parse_component(const ConfigNode& node, bool is_platform) {
-  node.allow_only({"name", "geometry", "position", "panel_size", "waterline_panel_size", "discretization",
-                   "mass", "cog", "inertia", "joint"});
+  node.allow_only({"name", "geometry", "position", "panel_size", "waterline_panel_size", "discretization", "mass",
+                   "cog", "inertia", "joint"});
   Component c;
   c.where = node.where();
   c.name = node.string("name");
@@ -160,8 +160,8 @@ Component parse_component(const ConfigNode& node, bool is_platform) {
   c.geometry = parse_geometry(node.child("geometry"));
   c.position = node.vector3_or("position", Eigen::Vector3d::Zero());
   c.panel_size = node.positive("panel_size");
-  c.waterline_panel_size = node.has("waterline_panel_size") ? node.positive("waterline_panel_size")
-                                                            : 0.5 * c.panel_size;
+  c.waterline_panel_size =
+      node.has("waterline_panel_size") ? node.positive("waterline_panel_size") : 0.5 * c.panel_size;
   if (c.waterline_panel_size > c.panel_size) {
     node.child("waterline_panel_size").fail("must not exceed panel_size");
   }
@@ -176,8 +176,8 @@ Component parse_component(const ConfigNode& node, bool is_platform) {
   if (node.has("mass") || node.has("cog") || node.has("inertia")) c.mass = parse_mass(node);
   if (node.has("joint")) {
     if (is_platform) {
-      node.child("joint").fail(fmt::format(
-          "the first component ('{}') is the platform and cannot have a joint", c.name));
+      node.child("joint").fail(
+          fmt::format("the first component ('{}') is the platform and cannot have a joint", c.name));
     }
     c.joint = parse_joint(node.child("joint"));
   }
@@ -201,7 +201,8 @@ Substructure parse_substructure(const ConfigNode& root) {
   const auto water = root.child("water");
   water.allow_only({"depth", "density", "gravity"});
   s.water.depth = water.number("depth");
-  if (!(s.water.depth > 0.0)) water.child("depth").fail(fmt::format("expected a positive depth or inf, got {}", s.water.depth));
+  if (!(s.water.depth > 0.0))
+    water.child("depth").fail(fmt::format("expected a positive depth or inf, got {}", s.water.depth));
   s.water.density = water.has("density") ? water.positive("density") : s.water.density;
   s.water.gravity = water.has("gravity") ? water.positive("gravity") : s.water.gravity;
   s.reference_point = root.vector3_or("reference_point", Eigen::Vector3d::Zero());

@@ -56,24 +56,11 @@ SymmetryPlanes detect_symmetry(const PanelMesh& whole, const Eigen::Vector3d& re
 }
 
 PanelMesh reduce_by_symmetry(const PanelMesh& whole, SymmetryPlanes planes) {
-  PanelMesh reduced;
-  reduced.component_names = whole.component_names;
-  reduced.symmetry = planes;
-  std::vector<int> renumber(whole.vertices.size(), -1);
-  for (std::size_t i = 0; i < whole.panel_count(); ++i) {
+  PanelMesh reduced = whole.select([&](std::size_t i) {
     const auto centroid = whole.geometry(i).centroid;
-    if ((planes.xz && centroid.y() < 0.0) || (planes.yz && centroid.x() < 0.0)) continue;
-    Panel p = whole.panels[i];
-    for (int& v : p.vertex) {
-      if (v < 0) continue;
-      if (renumber[v] < 0) {
-        renumber[v] = static_cast<int>(reduced.vertices.size());
-        reduced.vertices.push_back(whole.vertices[v]);
-      }
-      v = renumber[v];
-    }
-    reduced.panels.push_back(p);
-  }
+    return !((planes.xz && centroid.y() < 0.0) || (planes.yz && centroid.x() < 0.0));
+  });
+  reduced.symmetry = planes;
   return reduced;
 }
 

@@ -17,8 +17,7 @@ inline meshes::Substructure substructure_from(const std::string& yaml) {
 }
 
 /// A one-component deep-water substructure around a geometry given as YAML flow text.
-inline meshes::Substructure single(const std::string& geometry, double panel_size,
-                                   const std::string& extra = "") {
+inline meshes::Substructure single(const std::string& geometry, double panel_size, const std::string& extra = "") {
   return substructure_from("name: t\nwater: {depth: inf}\ncomponents:\n  - name: body\n    geometry: " + geometry +
                            "\n    panel_size: " + std::to_string(panel_size) + "\n" + extra);
 }

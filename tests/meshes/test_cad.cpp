@@ -1,7 +1,5 @@
 // CAD meshes written by the test as STL (a box and a sphere, outward and inverted normals):
 // import (assimp), repair, clip at z = 0, orient, remesh (CGAL), and the volume they enclose.
-#include "meshes/cad.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +7,7 @@
 
 #include "helpers.hpp"
 #include "meshes/build.hpp"
+#include "meshes/cad.hpp"
 #include "meshes/error.hpp"
 #include "meshes/hydrostatics.hpp"
 
@@ -32,10 +31,13 @@ void write_ascii_stl(const std::filesystem::path& path, const std::vector<Triang
 // Closed box [-a/2, a/2] x [-b/2, b/2] x [z0, z1], two triangles per face, outward.
 std::vector<Triangle> box_triangles(double a, double b, double z0, double z1) {
   std::vector<Triangle> t;
-  auto corner = [&](int i, int j, int k) { return Eigen::Vector3d(i ? a / 2 : -a / 2, j ? b / 2 : -b / 2, k ? z1 : z0); };
-  const int faces[6][4][3] = {{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-                              {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
-                              {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+  auto corner = [&](int i, int j, int k) {
+    return Eigen::Vector3d(i ? a / 2 : -a / 2, j ? b / 2 : -b / 2, k ? z1 : z0);
+  };
+  const int faces[6][4][3] = {
+      {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+      {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+      {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
   for (const auto& f : faces) {
     Eigen::Vector3d p[4];
     for (int c = 0; c < 4; ++c) p[c] = corner(f[c][0], f[c][1], f[c][2]);

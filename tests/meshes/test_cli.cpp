@@ -1,13 +1,12 @@
 // The meshes executable end to end: outputs, the JSON summary, one-sentence errors with exit
 // code != 0 and no output files left behind.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 #include "helpers.hpp"
 
@@ -21,8 +20,8 @@ struct Run {
 Run run(const std::string& arguments) {
   static int calls = 0;
   const auto dir = test::scratch_dir(fmt::format("cli-run-{}-{}", ::getpid(), ++calls));
-  const std::string command = std::string(BIN_DIR) + "/meshes " + arguments + " >" + (dir / "out").string() + " 2>" +
-                              (dir / "err").string();
+  const std::string command =
+      std::string(BIN_DIR) + "/meshes " + arguments + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(command.c_str());
   auto slurp = [](const std::filesystem::path& p) {
     std::ifstream in(p);
@@ -60,10 +59,8 @@ TEST(Cli, BadInputIsOneSentenceAndLeavesNoFile) {
   std::ofstream(dir / "above.yaml") << "name: above\nwater: {depth: 100}\ncomponents:\n"
                                        "  - name: a\n    geometry: {type: cylinder, radius: 2, z_top: 5, z_bottom: 1}\n"
                                        "    panel_size: 0.5\n";
-  for (const auto& [input, expected] :
-       std::vector<std::pair<std::string, std::string>>{{"s.yaml", "intersect"},
-                                                        {"above.yaml", "no part below the waterline"},
-                                                        {"missing.yaml", "cannot open"}}) {
+  for (const auto& [input, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"s.yaml", "intersect"}, {"above.yaml", "no part below the waterline"}, {"missing.yaml", "cannot open"}}) {
     const auto r = run("build " + (dir / input).string() + " -o " + (dir / "out.gdf").string());
     EXPECT_EQ(r.status, 1) << input;
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;

@@ -1,10 +1,9 @@
 // Embree queries against geometry with known answers, and the component checks built on them.
-#include "meshes/embree_queries.hpp"
-
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
 #include "meshes/build.hpp"
+#include "meshes/embree_queries.hpp"
 #include "meshes/error.hpp"
 #include "meshes/primitives.hpp"
 
@@ -39,7 +38,8 @@ TEST(EmbreeQueries, SegmentCrossing) {
 
 std::string two_cylinders(double x_second, double radius_second) {
   return "name: two\nwater: {depth: 100}\ncomponents:\n"
-         "  - name: spar\n    geometry: {type: cylinder, radius: 2.0, z_top: 2.0, z_bottom: -10.0}\n    panel_size: 0.8\n"
+         "  - name: spar\n    geometry: {type: cylinder, radius: 2.0, z_top: 2.0, z_bottom: -10.0}\n    panel_size: "
+         "0.8\n"
          "  - name: float\n    geometry: {type: cylinder, radius: " +
          std::to_string(radius_second) + ", z_top: 1.0, z_bottom: -1.0}\n    position: [" + std::to_string(x_second) +
          ", 0, 0]\n    panel_size: 0.4\n";

@@ -1,9 +1,11 @@
 // Divergence-theorem hydrostatics on hand-built meshes with known answers.
-#include "meshes/hydrostatics.hpp"
-
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "helpers.hpp"
+#include "meshes/build.hpp"
+#include "meshes/hydrostatics.hpp"
 
 namespace {
 
@@ -17,10 +19,10 @@ meshes::PanelMesh open_box(double x0, double y0, double a, double b, double t) {
   };
   const int p000 = v(x0, y0, -t), p100 = v(x0 + a, y0, -t), p110 = v(x0 + a, y0 + b, -t), p010 = v(x0, y0 + b, -t);
   const int q000 = v(x0, y0, 0), q100 = v(x0 + a, y0, 0), q110 = v(x0 + a, y0 + b, 0), q010 = v(x0, y0 + b, 0);
-  m.panels = {{{p000, p010, p110, p100}, 0},  // bottom, normal -z
-              {{p000, p100, q100, q000}, 0},  // y = y0, normal -y
-              {{p100, p110, q110, q100}, 0},  // x = x0 + a, normal +x
-              {{p110, p010, q010, q110}, 0},  // y = y0 + b, normal +y
+  m.panels = {{{p000, p010, p110, p100}, 0},   // bottom, normal -z
+              {{p000, p100, q100, q000}, 0},   // y = y0, normal -y
+              {{p100, p110, q110, q100}, 0},   // x = x0 + a, normal +x
+              {{p110, p010, q010, q110}, 0},   // y = y0 + b, normal +y
               {{p010, p000, q000, q010}, 0}};  // x = x0, normal -x
   return m;
 }
@@ -61,6 +63,29 @@ TEST(Hydrostatics, ComponentSelection) {
   const auto total = meshes::compute_hydrostatics(m, origin);
   EXPECT_NEAR(total.volume, 3.0, 1e-12);
   EXPECT_NEAR(total.cob.x(), (0.5 * 1 + 6.0 * 2) / 3, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+// The real WAMIT hydrostatics of the OC3-Hywind spar (../shared/data/oc3/Spar.hst, ULEN = 1,
+// nondimensionalised by ρg): C33 = A_wp, C44 = C55 = ∬y² dA + V z_B. WAMIT's own mesh differs
+// from ours, so the two agree to its discretization (~0.2 %), not to round-off.
+TEST(Hydrostatics, Oc3SparMatchesWamitHst) {
+  const auto data = test::shared_data();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  std::ifstream in(data / "oc3/Spar.hst");
+  ASSERT_TRUE(in);
+  double c[7][7] = {};
+  int i, j;
+  double value;
+  while (in >> i >> j >> value) c[i][j] = value;
+  const auto s = meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml");
+  const auto h = meshes::compute_hydrostatics(meshes::build_mesh(s).stored, s.reference_point);
+  EXPECT_LT(test::relative_error(h.waterplane_area, c[3][3]), 3e-3) << h.waterplane_area << " vs " << c[3][3];
+  EXPECT_LT(test::relative_error(h.waterplane_ixx + h.volume * h.cob.z(), c[4][4]), 3e-3);
+  EXPECT_LT(test::relative_error(h.waterplane_iyy + h.volume * h.cob.z(), c[5][5]), 3e-3);
 }
 
 }  // namespace

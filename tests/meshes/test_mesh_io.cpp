@@ -1,6 +1,4 @@
 // File formats: .gdf + .tags round trip, reduced meshes, VTK, STL/OBJ, atomic writes, bad files.
-#include "meshes/mesh_io.hpp"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,11 +7,13 @@
 #include "helpers.hpp"
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
+#include "meshes/mesh_io.hpp"
 
 namespace {
 
 meshes::BuiltMesh windwec() {
-  return meshes::build_mesh(meshes::load_substructure(test::source_dir() / "examples/windwec/substructure-pitching.yaml"));
+  return meshes::build_mesh(
+      meshes::load_substructure(test::source_dir() / "examples/windwec/substructure-pitching.yaml"));
 }
 
 TEST(MeshIo, GdfAndTagsRoundTrip) {

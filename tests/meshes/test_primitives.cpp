@@ -1,7 +1,5 @@
 // Primitive panelling against closed-form hydrostatics (volume, centre of buoyancy, waterplane
 // area and second moments, wetted area) and its convergence with refinement.
-#include "meshes/primitives.hpp"
-
 #include <gtest/gtest.h>
 
 #include <numbers>
@@ -10,6 +8,7 @@
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
 #include "meshes/hydrostatics.hpp"
+#include "meshes/primitives.hpp"
 
 namespace {
 
@@ -35,7 +34,11 @@ void expect_close(const Hydrostatics& h, const Exact& e, double tolerance) {
 
 // Vertical cylinder of radius R and draft T: V = πR²T, z_b = -T/2, A = πR², I = πR⁴/4.
 Exact cylinder(double R, double T) {
-  return {kPi * R * R * T, -T / 2, kPi * R * R, kPi * std::pow(R, 4) / 4, kPi * std::pow(R, 4) / 4,
+  return {kPi * R * R * T,
+          -T / 2,
+          kPi * R * R,
+          kPi * std::pow(R, 4) / 4,
+          kPi * std::pow(R, 4) / 4,
           2 * kPi * R * T + kPi * R * R};
 }
 
@@ -65,15 +68,15 @@ TEST(Primitives, FrustumClippedAtWaterlineMatchesClosedForm) {
   // Centroid of a frustum above its base: T (b² + 2ab + 3a²) / (4 (a² + ab + b²)).
   const double zb = -T + T * (b * b + 2 * a * b + 3 * a * a) / (4 * (a * a + a * b + b * b));
   const double wetted = kPi * (a + b) * std::hypot(a - b, T) + kPi * b * b;
-  expect_close(hydrostatics_of(s), {volume, zb, kPi * a * a, kPi * std::pow(a, 4) / 4, kPi * std::pow(a, 4) / 4, wetted},
-               2e-3);
+  expect_close(hydrostatics_of(s),
+               {volume, zb, kPi * a * a, kPi * std::pow(a, 4) / 4, kPi * std::pow(a, 4) / 4, wetted}, 2e-3);
 }
 
 TEST(Primitives, BoxMatchesClosedFormExactly) {
   const auto s = test::single("{type: box, length: 8.0, width: 4.0, z_top: 1.0, z_bottom: -3.0}", 0.7);
   const double L = 8, W = 4, T = 3;
-  expect_close(hydrostatics_of(s), {L * W * T, -T / 2, L * W, L * W * W * W / 12, W * L * L * L / 12, L * W + 2 * T * (L + W)},
-               1e-12);
+  expect_close(hydrostatics_of(s),
+               {L * W * T, -T / 2, L * W, L * W * W * W / 12, W * L * L * L / 12, L * W + 2 * T * (L + W)}, 1e-12);
 }
 
 TEST(Primitives, SubmergedBoxIsClosedOnTop) {

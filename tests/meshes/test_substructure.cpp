@@ -1,13 +1,12 @@
 // The substructure file: the documented schema loads; every bad input is one clear InputError that
 // names the file, the line and the key.
-#include "meshes/substructure.hpp"
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "helpers.hpp"
 #include "meshes/error.hpp"
-
-#include <fstream>
+#include "meshes/substructure.hpp"
 
 namespace {
 
@@ -69,7 +68,8 @@ TEST(Substructure, InfiniteDepth) {
 }
 
 TEST(Substructure, UnknownKeyNamesItsLine) {
-  const auto what = error_of(replaced(kIssueExample, "    panel_size: 0.6\n", "    panel_size: 0.6\n    colour: red\n"));
+  const auto what =
+      error_of(replaced(kIssueExample, "    panel_size: 0.6\n", "    panel_size: 0.6\n    colour: red\n"));
   EXPECT_NE(what.find("test.yaml:18"), std::string::npos) << what;
   EXPECT_NE(what.find("unknown key 'colour'"), std::string::npos) << what;
   EXPECT_NE(what.find("components[1]"), std::string::npos) << what;
@@ -77,11 +77,14 @@ TEST(Substructure, UnknownKeyNamesItsLine) {
 
 TEST(Substructure, BadValuesAreOneClearSentence) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {replaced(kIssueExample, "panel_size: 0.6", "panel_size: -0.6"), "components[1].panel_size: expected a positive number"},
-      {replaced(kIssueExample, "panel_size: 1.5", "panel_size: 0"), "components[0].panel_size: expected a positive number"},
+      {replaced(kIssueExample, "panel_size: 0.6", "panel_size: -0.6"),
+       "components[1].panel_size: expected a positive number"},
+      {replaced(kIssueExample, "panel_size: 1.5", "panel_size: 0"),
+       "components[0].panel_size: expected a positive number"},
       {replaced(kIssueExample, "[4.7, -12.0], [4.7, -120.0]", "[4.7, -12.0], [4.7, -1.0]"), "not monotonic"},
       {replaced(kIssueExample, "r_top: 5.04", "r_top: -5.04"), "must be >= 0"},
-      {replaced(kIssueExample, "z_top: 1.0, z_bottom: -2.375", "z_top: -3.0, z_bottom: -2.375"), "z_top (-3) must be above"},
+      {replaced(kIssueExample, "z_top: 1.0, z_bottom: -2.375", "z_top: -3.0, z_bottom: -2.375"),
+       "z_top (-3) must be above"},
       {replaced(kIssueExample, "axis: [0, 1, 0]", "axis: [0, 0, 0]"), "axis must not be zero"},
       {replaced(kIssueExample, "type: hinge", "type: weld"), "unknown joint type 'weld'"},
       {replaced(kIssueExample, "type: frustum", "type: torus"), "unknown geometry type 'torus'"},
@@ -91,7 +94,8 @@ TEST(Substructure, BadValuesAreOneClearSentence) {
       {replaced(kIssueExample, "cog: [20, 0, -1.5]", "cog: [20, 0]"), "expected a list of 3 numbers"},
       {replaced(kIssueExample, "    mass: 180000\n", ""), "'mass' is missing"},
       {replaced(kIssueExample, "name: wec", "name: platform"), "used twice"},
-      {replaced(kIssueExample, "    mass: 7466330\n", "    joint: {type: slider, axis: [0, 0, 1]}\n    mass: 7466330\n"),
+      {replaced(kIssueExample, "    mass: 7466330\n",
+                "    joint: {type: slider, axis: [0, 0, 1]}\n    mass: 7466330\n"),
        "is the platform and cannot have a joint"},
       {replaced(kIssueExample, "name: windwec-pitching\n", ""), "missing key 'name'"},
   };
@@ -105,8 +109,9 @@ TEST(Substructure, BadValuesAreOneClearSentence) {
 
 TEST(Substructure, MissingFilesAreErrors) {
   EXPECT_THROW(meshes::load_substructure("/nonexistent/substructure.yaml"), meshes::IoError);
-  const auto what = error_of(replaced(kIssueExample, "{type: frustum, r_top: 5.04, r_bottom: 4.904, z_top: 1.0, z_bottom: -2.375}",
-                                      "{type: file, path: nowhere.stl}"));
+  const auto what =
+      error_of(replaced(kIssueExample, "{type: frustum, r_top: 5.04, r_bottom: 4.904, z_top: 1.0, z_bottom: -2.375}",
+                        "{type: file, path: nowhere.stl}"));
   EXPECT_NE(what.find("does not exist"), std::string::npos) << what;
 }
 
@@ -122,8 +127,9 @@ TEST(Substructure, InvalidYamlNamesItsLine) {
 }
 
 TEST(Substructure, FreeJointKeepsTranslationsBeforeRotations) {
-  const auto s = test::substructure_from(
-      replaced(kIssueExample, "{type: hinge, point: [3.25, 0, 2.0], axis: [0, 1, 0]}", "{type: free, point: [20, 0, 0], dofs: [ry, z, x]}"));
+  const auto s =
+      test::substructure_from(replaced(kIssueExample, "{type: hinge, point: [3.25, 0, 2.0], axis: [0, 1, 0]}",
+                                       "{type: free, point: [20, 0, 0], dofs: [ry, z, x]}"));
   EXPECT_EQ(s.components[1].joint->dofs, (std::vector<std::string>{"x", "z", "ry"}));
 }
 

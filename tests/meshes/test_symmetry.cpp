@@ -1,11 +1,10 @@
 // Symmetry planes: detection on the shipped examples, reduction, and refusal of a false request.
-#include "meshes/symmetry.hpp"
-
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
+#include "meshes/symmetry.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@ namespace meshes {
 struct Hydrostatics {
   int panels = 0;
   double wetted_area = 0.0;
-  double volume = 0.0;                                      ///< from ∮ z n_z dS (WAMIT's VOLZ)
-  Eigen::Vector3d volume_xyz = Eigen::Vector3d::Zero();     ///< ∮ x n_x, ∮ y n_y, ∮ z n_z: a mesh check
-  Eigen::Vector3d cob = Eigen::Vector3d::Zero();            ///< centre of buoyancy, global frame
+  double volume = 0.0;                                   ///< from ∮ z n_z dS (WAMIT's VOLZ)
+  Eigen::Vector3d volume_xyz = Eigen::Vector3d::Zero();  ///< ∮ x n_x, ∮ y n_y, ∮ z n_z: a mesh check
+  Eigen::Vector3d cob = Eigen::Vector3d::Zero();         ///< centre of buoyancy, global frame
   double waterplane_area = 0.0;
   Eigen::Vector2d waterplane_centroid = Eigen::Vector2d::Zero();  ///< centre of flotation (x, y)
   /// Second moments of the waterplane about the reference point:
@@ -24,7 +24,6 @@ struct Hydrostatics {
 
 /// Properties of the whole body described by `mesh` (mirrored panels included) or, with
 /// `component >= 0`, of that component only.
-Hydrostatics compute_hydrostatics(const PanelMesh& mesh, const Eigen::Vector3d& reference_point,
-                                  int component = -1);
+Hydrostatics compute_hydrostatics(const PanelMesh& mesh, const Eigen::Vector3d& reference_point, int component = -1);
 
 }  // namespace meshes

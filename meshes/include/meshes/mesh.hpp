@@ -44,15 +44,15 @@ class PanelMesh {
   std::size_t panel_count() const { return panels.size(); }
   int component_count() const { return static_cast<int>(component_names.size()); }
   PanelGeometry geometry(std::size_t panel) const;
-  Eigen::Vector3d vertex(std::size_t panel, int corner) const {
-    return vertices[panels[panel].vertex[corner]];
-  }
+  Eigen::Vector3d vertex(std::size_t panel, int corner) const { return vertices[panels[panel].vertex[corner]]; }
   /// Calls `visit(a, b, c)` for each flat triangle of `panel` (a quad gives two).
-  void for_each_triangle(std::size_t panel,
-                         const std::function<void(const Eigen::Vector3d&, const Eigen::Vector3d&,
-                                                  const Eigen::Vector3d&)>& visit) const;
+  void for_each_triangle(
+      std::size_t panel,
+      const std::function<void(const Eigen::Vector3d&, const Eigen::Vector3d&, const Eigen::Vector3d&)>& visit) const;
   /// Appends `other`'s panels; its components follow this mesh's.
   void append(const PanelMesh& other);
+  /// The panels for which `keep(index)` holds, with their vertices renumbered.
+  PanelMesh select(const std::function<bool(std::size_t)>& keep) const;
   /// The mesh of one component (vertices renumbered).
   PanelMesh component(int index) const;
   /// The whole mesh, the stored panels mirrored about every plane in `symmetry`.

@@ -40,8 +40,7 @@ struct PointVectors {
   std::vector<Eigen::Vector3d> values;
 };
 void write_vtk(std::ostream& out, const PanelMesh& mesh, const std::string& title,
-               const std::vector<CellScalars>& cell_scalars = {},
-               const std::vector<PointVectors>& point_vectors = {});
+               const std::vector<CellScalars>& cell_scalars = {}, const std::vector<PointVectors>& point_vectors = {});
 void write_stl(std::ostream& out, const PanelMesh& mesh, const std::string& title);
 void write_obj(std::ostream& out, const PanelMesh& mesh, const std::string& title);
 
