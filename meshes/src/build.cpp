@@ -73,11 +73,13 @@ std::string summary_text(const MeshSummary& s, const std::string& title) {
       fmt::format("{}: {} panels ({} stored, symmetry {})\n", title, s.panels, s.stored_panels, s.symmetry.name());
   text += fmt::format("  {:<12} {:>7} {:>12} {:>26} {:>11} {:>11} {:>12} {:>12}\n", "component", "panels", "volume m3",
                       "centre of buoyancy m", "Awp m2", "wetted m2", "Ixx_wp m4", "Iyy_wp m4");
+  // Round-off below a nanometre prints as 0, not as -0.000.
+  const auto shown = [](double v) { return std::abs(v) < 1e-9 ? 0.0 : v; };
   auto row = [&](const std::string& name, const Hydrostatics& h) {
     text +=
         fmt::format("  {:<12} {:>7} {:>12.3f} ({:>7.3f}, {:>7.3f}, {:>7.3f}) {:>11.3f} {:>11.3f} {:>12.5g} {:>12.5g}\n",
-                    name, h.panels, h.volume, h.cob.x(), h.cob.y(), h.cob.z(), h.waterplane_area, h.wetted_area,
-                    h.waterplane_ixx, h.waterplane_iyy);
+                    name, h.panels, h.volume, shown(h.cob.x()), shown(h.cob.y()), shown(h.cob.z()), h.waterplane_area,
+                    h.wetted_area, h.waterplane_ixx, h.waterplane_iyy);
   };
   for (std::size_t c = 0; c < s.components.size(); ++c) row(s.component_names[c], s.components[c]);
   if (s.components.size() > 1) row("total", s.total);

@@ -10,6 +10,7 @@
 #include "meshes/cad.hpp"
 #include "meshes/error.hpp"
 #include "meshes/hydrostatics.hpp"
+#include "meshes/mesh_io.hpp"
 
 namespace {
 
@@ -134,6 +135,40 @@ TEST(Cad, UnreadableFileIsAnError) {
   std::ofstream(dir / "garbage.stl") << "this is not a mesh";
   EXPECT_THROW(meshes::import_triangles(dir / "garbage.stl"), meshes::Error);
   EXPECT_THROW(meshes::import_triangles(dir / "missing.stl"), meshes::IoError);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cad, ScaleAndRotationApplyBeforePosition) {
+  const auto dir = test::scratch_dir("cad-transform");
+  write_ascii_stl(dir / "box.stl", box_triangles(2.0, 1.0, -1.5, 0.5), false);  // wetted 2 x 1 x 1.5
+  std::ofstream(dir / "s.yaml") << "name: t\nwater: {depth: inf}\ncomponents:\n  - name: body\n"
+                                   "    geometry: {type: file, path: box.stl, scale: 2.0, rotation_deg: [0, 0, 90]}\n"
+                                   "    position: [10, 0, 1.0]\n    panel_size: 0.5\n";
+  const auto h = meshes::build_mesh(meshes::load_substructure(dir / "s.yaml")).summary.total;
+  // Scaled: 4 x 2 x [-3, 1]; rotated 90° about z: 2 along x, 4 along y; raised 1 m: wetted z in [-2, 0].
+  EXPECT_LT(test::relative_error(h.volume, 2.0 * 4.0 * 2.0), 5e-3);
+  EXPECT_NEAR(h.cob.x(), 10.0, 1e-3);
+  EXPECT_NEAR(h.cob.z(), -1.0, 5e-3);
+  EXPECT_LT(test::relative_error(h.waterplane_ixx, 2.0 * 64.0 / 12.0), 5e-3);        // ∬ y² dA = b a³ / 12
+  EXPECT_LT(test::relative_error(h.waterplane_iyy, 4.0 * 8.0 / 12.0 + 8.0 * 100.0), 5e-3);  // about the origin
+}
+
+TEST(Cad, GdfFileComponentIsTakenAsItIs) {
+  const auto dir = test::scratch_dir("cad-gdf");
+  const auto oc3 = meshes::build_mesh(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"));
+  meshes::AtomicOutputs outputs;
+  meshes::write_mesh(outputs, dir / "spar.gdf", oc3.stored, "oc3");  // a quarter mesh, ISX = ISY = 1
+  outputs.commit();
+  std::ofstream(dir / "s.yaml") << "name: t\nwater: {depth: 320}\ncomponents:\n  - name: spar\n"
+                                   "    geometry: {type: file, path: spar.gdf}\n    position: [5, 0, 0]\n"
+                                   "    panel_size: 1.5\n";
+  const auto built = meshes::build_mesh(meshes::load_substructure(dir / "s.yaml"));
+  EXPECT_EQ(built.whole.panel_count(), oc3.whole.panel_count());
+  EXPECT_NEAR(built.summary.total.volume, oc3.summary.total.volume, 1e-4);
+  EXPECT_NEAR(built.summary.total.cob.x(), 5.0, 1e-9);
 }
 
 }  // namespace
