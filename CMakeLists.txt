@@ -37,6 +37,7 @@ if(SANITIZE)
 endif()
 
 add_subdirectory(meshes)
+add_subdirectory(shapefn)
 
 if(BUILD_TESTING)
   enable_testing()

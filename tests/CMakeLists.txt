@@ -14,3 +14,4 @@ function(project_test name)
 endfunction()
 
 add_subdirectory(meshes)
+add_subdirectory(shapefn)

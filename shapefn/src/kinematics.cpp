@@ -1,0 +1,118 @@
+#include "shapefn/kinematics.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+
+#include "meshes/error.hpp"
+
+namespace shapefn {
+
+namespace {
+
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+// "x", "y", "z" for an axis along a coordinate axis (either sign), "" otherwise.
+std::string axis_letter(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(std::abs(axis[k]) - 1.0) < 1e-12) return std::string(1, "xyz"[k]);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<GeneralizedMode> joint_modes(const meshes::Substructure& s) {
+  using Type = meshes::Joint::Type;
+  std::vector<GeneralizedMode> modes;
+  for (int c = 1; c < static_cast<int>(s.components.size()); ++c) {
+    const auto& component = s.components[c];
+    if (!component.joint) continue;
+    const auto& j = *component.joint;
+    auto add = [&](const std::string& dof, ModeKind kind, const Eigen::Vector3d& axis) {
+      modes.push_back({component.name + "_" + dof, kind, c, j.point, axis});
+    };
+    const std::string letter = axis_letter(j.axis);
+    switch (j.type) {
+      case Type::Hinge:
+        add(letter.empty() ? "hinge" : "r" + letter, ModeKind::Rotation, j.axis);
+        break;
+      case Type::Slider:
+        add(letter.empty() ? "slide" : letter, ModeKind::Translation, j.axis);
+        break;
+      case Type::Ball:
+        for (int k = 0; k < 3; ++k) add(std::string("r") + "xyz"[k], ModeKind::Rotation, Eigen::Vector3d::Unit(k));
+        break;
+      case Type::Free:
+        for (const auto& dof : j.dofs) {
+          const bool rotation = dof.size() == 2;
+          const int k = dof.back() - 'x';
+          add(dof, rotation ? ModeKind::Rotation : ModeKind::Translation, Eigen::Vector3d::Unit(k));
+        }
+        break;
+    }
+  }
+  return modes;
+}
+
+Eigen::Vector3d component_reference(const meshes::Substructure& s, int component) {
+  return component == 0 ? s.reference_point : s.components.at(component).position;
+}
+
+Eigen::Vector3d mode_shape(const GeneralizedMode& mode, int component, const Eigen::Vector3d& x) {
+  if (component != mode.component) return Eigen::Vector3d::Zero();
+  return mode.kind == ModeKind::Translation ? mode.axis : Eigen::Vector3d(mode.axis.cross(x - mode.point));
+}
+
+Eigen::MatrixXd kinematic_map(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes, int component) {
+  const int n = 6 + static_cast<int>(modes.size());
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(6, n);
+  // Platform motion (ξ, α) about r_0 moves the reference point r_c by ξ + α × (r_c − r_0).
+  const Eigen::Vector3d arm = component_reference(s, component) - s.reference_point;
+  t.block<3, 3>(0, 0).setIdentity();
+  t.block<3, 3>(0, 3) = -cross_matrix(arm);
+  t.block<3, 3>(3, 3).setIdentity();
+  for (int j = 0; j < static_cast<int>(modes.size()); ++j) {
+    const auto& m = modes[j];
+    if (m.component != component) continue;
+    if (m.kind == ModeKind::Translation) {
+      t.block<3, 1>(0, 6 + j) = m.axis;
+    } else {
+      // A rotation about the axis through p moves r_c by e × (r_c − p).
+      t.block<3, 1>(0, 6 + j) = m.axis.cross(component_reference(s, component) - m.point);
+      t.block<3, 1>(3, 6 + j) = m.axis;
+    }
+  }
+  return t;
+}
+
+Eigen::Matrix<double, 6, 6> rigid_mass_matrix(const meshes::MassProperties& mass, const Eigen::Vector3d& reference) {
+  const Eigen::Vector3d d = mass.cog - reference;
+  Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+  m.block<3, 3>(0, 0) = mass.mass * Eigen::Matrix3d::Identity();
+  m.block<3, 3>(0, 3) = -mass.mass * cross_matrix(d);
+  m.block<3, 3>(3, 0) = mass.mass * cross_matrix(d);
+  m.block<3, 3>(3, 3) = mass.inertia + mass.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  return m;
+}
+
+Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes) {
+  const int n = 6 + static_cast<int>(modes.size());
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+  for (int c = 0; c < static_cast<int>(s.components.size()); ++c) {
+    const auto& component = s.components[c];
+    if (!component.mass) {
+      throw meshes::InputError(fmt::format("{}: component '{}' needs mass, cog and inertia for the mass matrix",
+                                           component.where, component.name));
+    }
+    const Eigen::MatrixXd t = kinematic_map(s, modes, c);
+    m += t.transpose() * rigid_mass_matrix(*component.mass, component_reference(s, c)) * t;
+  }
+  return m;
+}
+
+}  // namespace shapefn

@@ -1,0 +1,5 @@
+foreach(topic kinematics)
+  project_test(test_shapefn_${topic} test_${topic}.cpp)
+  target_link_libraries(test_shapefn_${topic} PRIVATE shapefn)
+  target_include_directories(test_shapefn_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)
+endforeach()
