@@ -115,4 +115,83 @@ Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& s, const st
   return m;
 }
 
+namespace {
+
+// The joint's contribution at q: translation t and rotation vector θ of the WEC relative to the platform.
+void joint_motion(const std::vector<GeneralizedMode>& modes, int component, const Eigen::VectorXd& q,
+                  Eigen::Vector3d& translation, Eigen::Vector3d& rotation) {
+  translation.setZero();
+  rotation.setZero();
+  for (std::size_t j = 0; j < modes.size(); ++j) {
+    if (modes[j].component != component) continue;
+    (modes[j].kind == ModeKind::Translation ? translation : rotation) += q[6 + j] * modes[j].axis;
+  }
+}
+
+Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector) {
+  const double angle = rotation_vector.norm();
+  if (angle == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
+}
+
+// The joint point of a component (any of its modes; all share the joint's point).
+Eigen::Vector3d joint_point(const std::vector<GeneralizedMode>& modes, int component) {
+  for (const auto& m : modes) {
+    if (m.component == component) return m.point;
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+// The second-order part of the z coordinate of a moved point, from R(v) = I + [v]× + ½[v]×² + O(3).
+double second_order_height(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes, int component,
+                           const Eigen::VectorXd& q, const Eigen::Vector3d& x) {
+  Eigen::Vector3d t, theta;
+  joint_motion(modes, component, q, t, theta);
+  const Eigen::Matrix3d a = cross_matrix(q.segment<3>(3)), th = cross_matrix(theta);
+  const Eigen::Vector3d d = x - joint_point(modes, component);
+  const Eigen::Vector3d quadratic = 0.5 * th * th * d + a * t + a * th * d + 0.5 * a * a * (x - s.reference_point);
+  return quadratic.z();
+}
+
+}  // namespace
+
+Eigen::Vector3d moved_point(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes, int component,
+                            const Eigen::VectorXd& q, const Eigen::Vector3d& x) {
+  Eigen::Vector3d t, theta;
+  joint_motion(modes, component, q, t, theta);
+  const Eigen::Vector3d p = joint_point(modes, component);
+  const Eigen::Vector3d in_platform = p + t + rotation_matrix(theta) * (x - p);
+  return s.reference_point + q.head<3>() + rotation_matrix(q.segment<3>(3)) * (in_platform - s.reference_point);
+}
+
+Eigen::MatrixXd gravity_stiffness(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes) {
+  const int n = 6 + static_cast<int>(modes.size());
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n, n);
+  for (int c = 0; c < static_cast<int>(s.components.size()); ++c) {
+    const auto& mass = s.components[c].mass;
+    if (!mass) continue;
+    // The height is exactly quadratic in q at second order: polarization gives its Hessian,
+    // H_ij = Q(e_i + e_j) − Q(e_i) − Q(e_j).
+    const auto q_of = [&](const Eigen::VectorXd& q) { return second_order_height(s, modes, c, q, mass->cog); };
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const Eigen::VectorXd ei = Eigen::VectorXd::Unit(n, i), ej = Eigen::VectorXd::Unit(n, j);
+        k(i, j) += s.water.gravity * mass->mass * (q_of(ei + ej) - q_of(ei) - q_of(ej));
+      }
+    }
+  }
+  return k;
+}
+
+std::pair<double, Eigen::Vector3d> mass_centre(const meshes::Substructure& s) {
+  double total = 0.0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const auto& c : s.components) {
+    if (!c.mass) continue;
+    total += c.mass->mass;
+    moment += c.mass->mass * c.mass->cog;
+  }
+  return {total, total > 0.0 ? Eigen::Vector3d(moment / total) : Eigen::Vector3d::Zero()};
+}
+
 }  // namespace shapefn

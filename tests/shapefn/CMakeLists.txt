@@ -1,5 +1,6 @@
-foreach(topic kinematics)
+foreach(topic kinematics modes_file shape_functions cli)
   project_test(test_shapefn_${topic} test_${topic}.cpp)
-  target_link_libraries(test_shapefn_${topic} PRIVATE shapefn)
+  target_link_libraries(test_shapefn_${topic} PRIVATE shapefn fmt::fmt)
   target_include_directories(test_shapefn_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)
 endforeach()
+add_dependencies(test_shapefn_cli shapefn_cli meshes_cli)

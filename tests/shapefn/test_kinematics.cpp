@@ -146,3 +146,63 @@ TEST(Kinematics, WindWecMassMatrixReproducesTheSubstructureTotals) {
 }
 
 }  // namespace
+
+namespace {
+
+// Gravity stiffness in closed form for the pitching WEC (hinge about +y through p, WEC cog G):
+// V = g Σ m z_G; the WEC turns by (α_y + θ) about parallel axes, so ∂²z_G/∂θ² = −(G_z − p_z),
+// ∂²z_G/∂α_y∂θ = −(G_z − p_z), ∂²z_G/∂α_y² = −G_z (reference point at the origin).
+TEST(Kinematics, GravityStiffnessOfTheHingeInClosedForm) {
+  const auto s = windwec("{type: hinge, point: [3.25, 0, 2.0], axis: [0, 1, 0]}");
+  const auto k = shapefn::gravity_stiffness(s, shapefn::joint_modes(s));
+  const double g = 9.80665, m_wec = 180000, m_ptfm = 7466330;
+  EXPECT_NEAR(k(6, 6), m_wec * g * (2.0 - -1.5), 1e-6);
+  EXPECT_NEAR(k(4, 6), m_wec * g * (2.0 - -1.5), 1e-6);
+  EXPECT_NEAR(k(4, 4), -g * (m_ptfm * -89.9155 + m_wec * -1.5), 1e-3);
+  EXPECT_NEAR(k(3, 3), k(4, 4), 1e-3);
+  EXPECT_TRUE(k.isApprox(k.transpose()));
+  EXPECT_EQ(k.topLeftCorner(3, 7).norm(), 0.0);  // translations do not change the potential's curvature
+}
+
+TEST(Kinematics, SliderHasNoGravityStiffness) {
+  const auto s = windwec("{type: slider, axis: [0, 0, 1]}");
+  const auto k = shapefn::gravity_stiffness(s, shapefn::joint_modes(s));
+  EXPECT_EQ(k.col(6).norm(), 0.0);
+}
+
+// The exact kinematics agrees with the linear modes to first order and with the gravity stiffness
+// to second order (central differences of the potential through moved_point).
+TEST(Kinematics, ExactKinematicsMatchesModesAndGravityStiffness) {
+  const auto s = windwec("{type: free, point: [12, 3, 1], dofs: [x, z, rx, ry, rz]}");
+  const auto modes = shapefn::joint_modes(s);
+  const int n = 6 + static_cast<int>(modes.size());
+  const Eigen::Vector3d x(21, -2, -1.5);
+  const double h = 1e-6;
+  const Eigen::MatrixXd t = shapefn::kinematic_map(s, modes, 1);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::VectorXd dq = h * Eigen::VectorXd::Unit(n, j);
+    const Eigen::Vector3d derivative =
+        (shapefn::moved_point(s, modes, 1, dq, x) - shapefn::moved_point(s, modes, 1, -dq, x)) / (2 * h);
+    EXPECT_LT((derivative - rigid_displacement(t.col(j), shapefn::component_reference(s, 1), x)).norm(), 1e-6) << j;
+  }
+  const auto potential = [&](const Eigen::VectorXd& q) {
+    double v = 0.0;
+    for (int c = 0; c < 2; ++c) {
+      const auto& mass = *s.components[c].mass;
+      v += s.water.gravity * mass.mass * shapefn::moved_point(s, modes, c, q, mass.cog).z();
+    }
+    return v;
+  };
+  const Eigen::MatrixXd k = shapefn::gravity_stiffness(s, modes);
+  const double step = 1e-3;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const Eigen::VectorXd a = step * Eigen::VectorXd::Unit(n, i), b = step * Eigen::VectorXd::Unit(n, j);
+      const double fd =
+          (potential(a + b) - potential(a - b) - potential(b - a) + potential(-a - b)) / (4 * step * step);
+      EXPECT_NEAR(fd, k(i, j), 1e-5 * k.norm()) << i << "," << j;
+    }
+  }
+}
+
+}  // namespace

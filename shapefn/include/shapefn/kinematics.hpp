@@ -44,4 +44,19 @@ Eigen::Matrix<double, 6, 6> rigid_mass_matrix(const meshes::MassProperties& mass
 Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& substructure,
                                          const std::vector<GeneralizedMode>& modes);
 
+/// The exact (finite) position of the point x of `component` when the substructure is at q:
+/// the joint moves the WEC (translations along their axes, then a rotation by the vector Σ θ_k e_k
+/// about the joint point), then the platform's DOFs move everything (translation of the reference
+/// point, then the rotation vector (q₄, q₅, q₆) about it).
+Eigen::Vector3d moved_point(const meshes::Substructure& substructure, const std::vector<GeneralizedMode>& modes,
+                            int component, const Eigen::VectorXd& q, const Eigen::Vector3d& x);
+
+/// K_g = ∂²V/∂q² at q = 0, V = g Σ_c m_c z_G,c(q): the gravity stiffness of the whole substructure in
+/// the coordinates of `moved_point` ((6 + N_gen)², N/m, N, N m/rad). Buoyancy is not in it (bemgen's
+/// hydrostatics is).
+Eigen::MatrixXd gravity_stiffness(const meshes::Substructure& substructure, const std::vector<GeneralizedMode>& modes);
+
+/// Total mass (kg) and centre of gravity (m, global) of the components.
+std::pair<double, Eigen::Vector3d> mass_centre(const meshes::Substructure& substructure);
+
 }  // namespace shapefn
