@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # The main job on the bundled example: set up, then mesh the WindWEC substructure (pitching WEC on
-# the OC3-Hywind spar) and print its hydrostatic summary. Outputs go to out/.
+# the OC3-Hywind spar), print its hydrostatic summary, and compute its generalized mode (shape
+# functions, T, mass matrix, gravity stiffness, clearance over ±0.3 rad). Outputs go to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p out
 build/bin/meshes build examples/windwec/substructure-pitching.yaml \
   -o out/windwec-pitching.gdf --vtk out/windwec-pitching.vtk
-echo "demo: open out/windwec-pitching.vtk in ParaView to see the panels (colour by 'component')"
+build/bin/shapefn examples/windwec/substructure-pitching.yaml --mesh out/windwec-pitching.gdf \
+  -o out/windwec-pitching.modes --vtk out/windwec-pitching-modes.vtk --displace wec_ry=0.2 --check wec_ry=0.3
+echo "demo: open out/windwec-pitching-modes.vtk in ParaView (colour by 'component', glyphs of 'wec_ry')"
