@@ -38,6 +38,7 @@ endif()
 
 add_subdirectory(meshes)
 add_subdirectory(shapefn)
+add_subdirectory(bemgen)
 
 if(BUILD_TESTING)
   enable_testing()

@@ -15,3 +15,4 @@ endfunction()
 
 add_subdirectory(meshes)
 add_subdirectory(shapefn)
+add_subdirectory(bemgen)

@@ -1,0 +1,40 @@
+// Free-surface Green function for infinite depth (time dependence e^{iωt}, wavenumber K = ω²/g):
+//   G(x, ξ) = 1/r + 1/r₁ + 2K F(X, Y) − 2πiK e^{−Y} J₀(X),   X = K R, Y = −K (z + ζ) ≥ 0,
+// r = |x − ξ|, r₁ = |x − ξ̄| (ξ̄ the image above the free surface), R the horizontal distance, and
+//   F(X, Y) = PV ∫₀^∞ e^{−tY} J₀(tX) / (t − 1) dt.
+// The sign of the imaginary part makes waves radiate outwards for e^{iωt} (damping ≥ 0).
+// F is evaluated from   F = (2/π) ∫₀^{π/2} Re w dθ,   F₁ = (2/π) ∫₀^{π/2} cos θ Im w dθ,
+// w = e^{z} (E₁(z) + iπ), z = −Y + iX cos θ, where F₁ = PV ∫ e^{−tY} J₁(tX)/(t − 1) dt gives ∂F/∂X;
+// far away (ρ = √(X² + Y²) large) by the asymptotic series of the same integral.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+
+namespace bemgen {
+
+using Complex = std::complex<double>;
+
+/// e^{z} E₁(z) for complex z ≠ 0 (principal branch, cut along the negative real axis).
+Complex exp_e1(Complex z);
+
+struct WaveIntegrals {
+  double F = 0.0;   ///< PV ∫ e^{−tY} J₀(tX)/(t−1) dt
+  double F1 = 0.0;  ///< PV ∫ e^{−tY} J₁(tX)/(t−1) dt
+};
+
+/// The two principal-value integrals at X ≥ 0, Y ≥ 0, (X, Y) ≠ 0, to ~1e-10: the θ-integral
+/// within ρ ≤ 40, the far-field series beyond.
+WaveIntegrals wave_integrals(double X, double Y);
+/// The θ-integral alone (any ρ; slow and exact) and the far-field series alone (ρ ≳ 30).
+WaveIntegrals wave_integrals_by_quadrature(double X, double Y);
+WaveIntegrals wave_integrals_far_field(double X, double Y);
+
+/// The wave part of G (everything but 1/r + 1/r₁) and its gradient with respect to the field point x.
+struct WaveTerm {
+  Complex value;
+  Eigen::Vector3cd gradient;
+};
+WaveTerm infinite_depth_wave_term(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K);
+
+}  // namespace bemgen

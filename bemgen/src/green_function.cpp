@@ -1,0 +1,170 @@
+#include "bemgen/green_function.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace bemgen {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kEulerGamma = 0.57721566490153286061;
+
+// E₁ by its power series, E₁(z) = −γ − ln z − Σ (−z)ⁿ / (n n!); fine for |z| up to ~45 off the
+// positive real axis (near the negative axis the terms never cancel, E₁ grows like them).
+Complex e1_series(Complex z) {
+  Complex sum = 0.0, term = 1.0;
+  for (int n = 1; n < 400; ++n) {
+    term *= -z / double(n);
+    const Complex add = term / double(n);
+    sum += add;
+    if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+  }
+  return -kEulerGamma - std::log(z) - sum;
+}
+
+// e^z E₁(z) by the continued fraction 1/(z + 1 − 1²/(z + 3 − 2²/(z + 5 − ...))) (modified Lentz).
+bool exp_e1_continued_fraction(Complex z, Complex& result) {
+  constexpr double tiny = 1e-300;
+  Complex b = z + 1.0, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  for (int i = 1; i < 300; ++i) {
+    const double a = -double(i) * double(i);
+    b += 2.0;
+    d = 1.0 / (a * d + b);
+    c = b + a / c;
+    const Complex delta = c * d;
+    h *= delta;
+    if (std::abs(delta - 1.0) < 4e-16) {
+      result = h;
+      return true;
+    }
+  }
+  return false;
+}
+
+// The asymptotic series e^z E₁(z) ~ Σ (−1)ⁿ n! / z^{n+1}, valid for |arg z| < 3π/2 and large |z|.
+Complex exp_e1_asymptotic(Complex z) {
+  Complex sum = 0.0, term = 1.0 / z;
+  for (int n = 0; n < 60; ++n) {
+    sum += term;
+    const Complex next = -term * double(n + 1) / z;
+    if (std::abs(next) >= std::abs(term) || std::abs(next) < 1e-17 * std::abs(sum)) break;
+    term = next;
+  }
+  return sum;
+}
+
+// 15-point Gauss–Kronrod rule with its embedded 7-point Gauss rule (QUADPACK's qk15 nodes).
+constexpr std::array<double, 8> kKronrodNodes{0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                                              0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                                              0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                                              0.207784955007898467600689403773245, 0.0};
+constexpr std::array<double, 8> kKronrodWeights{
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204, 0.104790010322250183839876322541518,
+    0.140653259715525918745189590510238, 0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr std::array<double, 4> kGaussWeights{0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                                              0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+// ∫ of a 2-vector function over [a, b], adaptively bisected until the Gauss–Kronrod difference
+// falls below `tolerance`.
+template <typename F>
+Eigen::Vector2d integrate(const F& f, double a, double b, double tolerance, int depth = 0) {
+  const double half = 0.5 * (b - a), centre = 0.5 * (a + b);
+  Eigen::Vector2d kronrod = kKronrodWeights[7] * f(centre), gauss = kGaussWeights[3] * f(centre);
+  for (int k = 0; k < 7; ++k) {
+    const Eigen::Vector2d sum = f(centre - half * kKronrodNodes[k]) + f(centre + half * kKronrodNodes[k]);
+    kronrod += kKronrodWeights[k] * sum;
+    if (k % 2 == 1) gauss += kGaussWeights[k / 2] * sum;
+  }
+  kronrod *= half;
+  gauss *= half;
+  if ((kronrod - gauss).lpNorm<Eigen::Infinity>() <= tolerance || depth > 40) return kronrod;
+  return integrate(f, a, centre, 0.5 * tolerance, depth + 1) + integrate(f, centre, b, 0.5 * tolerance, depth + 1);
+}
+
+// Beyond this ρ the far-field series is used.
+constexpr double kFarField = 40.0;
+
+}  // namespace
+
+// Far from the origin: F = −π e^{−Y} Y₀(X) − Σ n! Pₙ(Y/ρ)/ρ^{n+1} (asymptotic), and F₁ from its X-derivative.
+
+WaveIntegrals wave_integrals_far_field(double X, double Y) {
+  const double rho = std::hypot(X, Y), c = Y / rho;
+  // Σ n! Pₙ(c)/ρ^{n+1} and its derivative in X, by the Legendre recurrence.
+  double p_prev = 1.0, p = c, dp_prev = 0.0, dp = 1.0;  // Pₙ(c), dPₙ/dc
+  double factorial = 1.0, power = 1.0 / rho;
+  double sum = p_prev * power, dsum_dx = 0.0;
+  const double dc_dx = -Y * X / (rho * rho * rho), drho_dx = X / rho;
+  dsum_dx += -1.0 * p_prev * power / rho * drho_dx;
+  for (int n = 1; n < 30; ++n) {
+    factorial *= n;
+    power /= rho;
+    const double term = factorial * p * power;
+    sum += term;
+    dsum_dx += factorial * (dp * dc_dx * power - (n + 1) * p * power / rho * drho_dx);
+    if (factorial * power < 1e-17 * std::abs(sum)) break;  // the bound, since Pₙ(0) = 0 for odd n
+    const double p_next = ((2 * n + 1) * c * p - n * p_prev) / (n + 1);
+    const double dp_next = dp_prev + (2 * n + 1) * p;
+    p_prev = p;
+    p = p_next;
+    dp_prev = dp;
+    dp = dp_next;
+  }
+  WaveIntegrals w;
+  w.F = -kPi * std::exp(-Y) * std::cyl_neumann(0.0, X) - sum;
+  // ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁  ⇒  F₁ = −∂F/∂X − (1/X)(1 − Y/ρ); ∂Y₀/∂X = −Y₁.
+  const double dF_dx = kPi * std::exp(-Y) * std::cyl_neumann(1.0, X) - dsum_dx;
+  w.F1 = -dF_dx - (X > 0.0 ? (1.0 - c) / X : 0.0);
+  return w;
+}
+
+Complex exp_e1(Complex z) {
+  const double modulus = std::abs(z);
+  if (modulus < 2.0) return std::exp(z) * e1_series(z);
+  Complex result;
+  if (z.real() > -modulus * 0.7 && exp_e1_continued_fraction(z, result)) return result;
+  if (modulus < 40.0) return std::exp(z) * e1_series(z);
+  return exp_e1_asymptotic(z);
+}
+
+WaveIntegrals wave_integrals(double X, double Y) {
+  return std::hypot(X, Y) > kFarField ? wave_integrals_far_field(X, Y) : wave_integrals_by_quadrature(X, Y);
+}
+
+WaveIntegrals wave_integrals_by_quadrature(double X, double Y) {
+  // θ = π/2 − (π/2) s²: the logarithmic singularity (Y = 0) and the narrow peak of width ~Y/X at
+  // θ = π/2 become smooth in s; dθ = π s ds.
+  const auto integrand = [X, Y](double s) -> Eigen::Vector2d {
+    const double c = std::sin(0.5 * kPi * s * s);  // cos θ
+    const Complex z(-Y, X * c);
+    const Complex w = exp_e1(z) + Complex(0.0, kPi) * std::exp(z);
+    return kPi * s * Eigen::Vector2d(w.real(), c * w.imag());
+  };
+  const Eigen::Vector2d sums = (2.0 / kPi) * integrate(integrand, 0.0, 1.0, 1e-11);
+  return {sums.x(), sums.y()};
+}
+
+WaveTerm infinite_depth_wave_term(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K) {
+  const Eigen::Vector2d horizontal = (x - xi).head<2>();
+  const double R = horizontal.norm();
+  const double X = K * R, Y = -K * (x.z() + xi.z());
+  const double rho = std::hypot(X, Y);
+  const WaveIntegrals w = wave_integrals(X, Y);
+  const double j0 = std::cyl_bessel_j(0.0, X), j1 = std::cyl_bessel_j(1.0, X), decay = std::exp(-Y);
+  // Derivatives of F: ∂F/∂Y = −F − 1/ρ, ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁ (→ 0 as X → 0).
+  const double dF_dY = -w.F - 1.0 / rho;
+  const double dF_dX = (X > 1e-12 ? -(1.0 - Y / rho) / X : 0.0) - w.F1;
+  WaveTerm t;
+  t.value = 2.0 * K * w.F - Complex(0.0, 2.0 * kPi * K) * decay * j0;
+  const Complex d_dX = 2.0 * K * dF_dX + Complex(0.0, 2.0 * kPi * K) * decay * j1;
+  const Complex d_dY = 2.0 * K * dF_dY + Complex(0.0, 2.0 * kPi * K) * decay * j0;
+  // X = K R ⇒ ∂X/∂x = K (x − ξ)/R; Y = −K (z + ζ) ⇒ ∂Y/∂z = −K.
+  const Eigen::Vector2d dX = R > 1e-14 ? Eigen::Vector2d(K * horizontal / R) : Eigen::Vector2d::Zero();
+  t.gradient << d_dX * dX.x(), d_dX * dX.y(), -K * d_dY;
+  return t;
+}
+
+}  // namespace bemgen

@@ -1,0 +1,5 @@
+foreach(topic green_function)
+  project_test(test_bemgen_${topic} test_${topic}.cpp)
+  target_link_libraries(test_bemgen_${topic} PRIVATE bemgen fmt::fmt)
+  target_include_directories(test_bemgen_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)
+endforeach()
