@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace bemgen {
 
@@ -19,7 +20,7 @@ Complex e1_series(Complex z) {
     term *= -z / double(n);
     const Complex add = term / double(n);
     sum += add;
-    if (std::abs(add) < 1e-17 * std::abs(sum)) break;
+    if (std::abs(add) < 1e-16 * std::abs(sum)) break;
   }
   return -kEulerGamma - std::log(z) - sum;
 }
@@ -35,7 +36,7 @@ bool exp_e1_continued_fraction(Complex z, Complex& result) {
     c = b + a / c;
     const Complex delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) < 4e-16) {
+    if (std::abs(delta - 1.0) < 1e-14) {
       result = h;
       return true;
     }
@@ -123,15 +124,75 @@ WaveIntegrals wave_integrals_far_field(double X, double Y) {
 
 Complex exp_e1(Complex z) {
   const double modulus = std::abs(z);
-  if (modulus < 2.0) return std::exp(z) * e1_series(z);
+  if (modulus < 5.0) return std::exp(z) * e1_series(z);
   Complex result;
   if (z.real() > -modulus * 0.7 && exp_e1_continued_fraction(z, result)) return result;
   if (modulus < 40.0) return std::exp(z) * e1_series(z);
   return exp_e1_asymptotic(z);
 }
 
+namespace {
+
+// Gauss–Legendre rule on [0, 1] by Newton's method on Pₙ.
+struct GaussRule {
+  std::vector<double> node, weight;
+  explicit GaussRule(int n) {
+    for (int i = 0; i < n; ++i) {
+      double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1.0;
+      for (int iteration = 0; iteration < 100; ++iteration) {
+        double p0 = 1.0, p1 = t;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = n * (t * p1 - p0) / (t * t - 1);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::abs(step) < 1e-16) break;
+      }
+      node.push_back(0.5 * (1 + t));
+      weight.push_back(1.0 / ((1 - t * t) * dp * dp));
+    }
+  }
+};
+
+}  // namespace
+
 WaveIntegrals wave_integrals(double X, double Y) {
-  return std::hypot(X, Y) > kFarField ? wave_integrals_far_field(X, Y) : wave_integrals_by_quadrature(X, Y);
+  if (std::hypot(X, Y) > kFarField) return wave_integrals_far_field(X, Y);
+  // The integrand of wave_integrals_by_quadrature on a fixed composite rule: intervals graded by 3
+  // around s₀ = √(2Y/(πX)), where the 1/z-like peak sits, each with enough points for the
+  // oscillation e^{iX cos θ}.
+  static const GaussRule rule(12);
+  const auto integrand = [X, Y](double s) -> Eigen::Vector2d {
+    const double c = std::sin(0.5 * kPi * s * s);
+    const Complex z(-Y, X * c);
+    const Complex w = exp_e1(z) + Complex(0.0, kPi) * std::exp(z);
+    return kPi * s * Eigen::Vector2d(w.real(), c * w.imag());
+  };
+  // Graded breaks towards s₀, then every interval split so that it spans at most 4 rad of phase.
+  double graded[24];
+  int count = 0;
+  graded[count++] = 0.0;
+  const double s0 = X > 0.0 ? std::sqrt(2.0 * Y / (kPi * X)) : 1.0;
+  if (s0 < 0.5) {
+    for (double b = std::max(s0 / 3.0, 1e-7); b < 0.75; b *= 3.0) graded[count++] = b;
+  }
+  graded[count++] = 1.0;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (int i = 0; i + 1 < count; ++i) {
+    const double phase =
+        X * (std::sin(0.5 * kPi * graded[i + 1] * graded[i + 1]) - std::sin(0.5 * kPi * graded[i] * graded[i]));
+    const int pieces = 1 + static_cast<int>(phase / 4.0);
+    const double h = (graded[i + 1] - graded[i]) / pieces;
+    for (int p = 0; p < pieces; ++p) {
+      const double a = graded[i] + p * h;
+      for (std::size_t k = 0; k < rule.node.size(); ++k) sum += h * rule.weight[k] * integrand(a + h * rule.node[k]);
+    }
+  }
+  sum *= 2.0 / kPi;
+  return {sum.x(), sum.y()};
 }
 
 WaveIntegrals wave_integrals_by_quadrature(double X, double Y) {

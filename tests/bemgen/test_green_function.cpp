@@ -86,7 +86,7 @@ TEST(GreenFunction, ExponentialIntegralBranchesAgree) {
 TEST(GreenFunction, WaveIntegralsMatchTheDefinition) {
   for (double X : {0.0, 0.05, 0.5, 1.0, 3.0, 8.0, 20.0}) {
     for (double Y : {0.3, 1.0, 2.5, 6.0}) {
-      const auto w = bemgen::wave_integrals(X, Y);
+      const auto w = bemgen::wave_integrals_by_quadrature(X, Y);
       EXPECT_NEAR(w.F, direct(0, X, Y), 1e-8 * (1 + std::abs(w.F))) << "X " << X << " Y " << Y;
       EXPECT_NEAR(w.F1, direct(1, X, Y), 1e-8 * (1 + std::abs(w.F1))) << "X " << X << " Y " << Y;
     }
@@ -108,6 +108,23 @@ TEST(GreenFunction, FarFieldSeriesMatchesTheIntegral) {
   const auto w = bemgen::wave_integrals(25.0, 45.0);
   EXPECT_NEAR(w.F, direct(0, 25.0, 45.0), 1e-9);
   EXPECT_NEAR(w.F1, direct(1, 25.0, 45.0), 1e-9);
+}
+
+// The fast composite rule the solver uses against the adaptive quadrature, over the whole range:
+// on and near the free surface (Y/X down to 1e-9), at the origin's neighbourhood, far out.
+TEST(GreenFunction, FastRuleMatchesTheAdaptiveQuadrature) {
+  double worst = 0.0;
+  for (double X : {0.0, 1e-4, 0.01, 0.3, 1.0, 2.7, 6.0, 11.0, 19.0, 27.0, 33.0, 39.0}) {
+    for (double Y : {0.0, 1e-9, 1e-6, 1e-4, 1e-3, 0.01, 0.05, 0.2, 0.7, 1.5, 4.0, 9.0, 20.0, 38.0}) {
+      if (X == 0.0 && Y == 0.0) continue;
+      const auto fast = bemgen::wave_integrals(X, Y), exact = bemgen::wave_integrals_by_quadrature(X, Y);
+      worst = std::max({worst, std::abs(fast.F - exact.F) / (1 + std::abs(exact.F)),
+                        std::abs(fast.F1 - exact.F1) / (1 + std::abs(exact.F1))});
+      EXPECT_NEAR(fast.F, exact.F, 1e-7 * (1 + std::abs(exact.F))) << "X " << X << " Y " << Y;
+      EXPECT_NEAR(fast.F1, exact.F1, 1e-7 * (1 + std::abs(exact.F1))) << "X " << X << " Y " << Y;
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
 TEST(GreenFunction, GradientIsTheDerivativeOfTheValue) {
