@@ -1,5 +1,6 @@
 # Library: the in-house low-order panel BIEM (Green functions, panel integrals, radiation and
 # diffraction solver, WAMIT-format output).
-add_library(bemgen src/green_function.cpp)
+find_package(OpenMP REQUIRED)
+add_library(bemgen src/green_function.cpp src/panel_integrals.cpp src/solver.cpp)
 target_include_directories(bemgen PUBLIC include)
-target_link_libraries(bemgen PUBLIC shapefn PRIVATE project_options)
+target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options)

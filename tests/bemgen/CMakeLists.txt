@@ -1,4 +1,4 @@
-foreach(topic green_function)
+foreach(topic green_function panel_integrals solver)
   project_test(test_bemgen_${topic} test_${topic}.cpp)
   target_link_libraries(test_bemgen_${topic} PRIVATE bemgen fmt::fmt)
   target_include_directories(test_bemgen_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)

@@ -1,0 +1,75 @@
+// The radiation–diffraction solver: a source distribution of constant strength on every flat panel,
+// collocation at the panel centroids (DESIGN §4.2). Time dependence e^{iωt}; SI units.
+//
+// Potential of a unit-velocity motion of mode j: φ_j(x) = Σ_p σ_p ∫_{S_p} G(x, ξ) dS, with the body
+// condition ∂φ_j/∂n = U_j·n (n out of the body, into the water). Then, per unit amplitude,
+//   A_ij − i B_ij/ω = −ρ ∬ φ_j (U_i·n) dS,           (radiation: added mass, damping)
+//   X_i = iωρ ∬ (φ_I + φ_S) (U_i·n) dS,                (exciting force, unit wave amplitude)
+// with the incident wave φ_I = (ig/ω) e^{Kz} e^{−iK(x cos β + y sin β)} (elevation e^{i(ωt − K x·β)}).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "bemgen/green_function.hpp"
+#include "bemgen/panel_integrals.hpp"
+#include "meshes/mesh.hpp"
+#include "meshes/substructure.hpp"
+
+namespace bemgen {
+
+/// One mode of motion: a translation along `axis` or a rotation about `axis` through `point`,
+/// of one component (`component` ≥ 0) or of the whole body (`component` < 0).
+struct Mode {
+  std::string name;
+  bool translation = true;
+  int component = -1;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d displacement(int panel_component, const Eigen::Vector3d& x) const;
+};
+
+/// The 6 rigid modes of the whole body about `reference` (surge sway heave roll pitch yaw).
+std::vector<Mode> rigid_modes(const Eigen::Vector3d& reference, int component = -1, const std::string& prefix = "");
+
+/// The body as the solver sees it: the whole mesh (no symmetry), and every mode's normal velocity
+/// U·n at every panel centroid.
+struct BemBody {
+  std::vector<FlatPanel> panels;
+  std::vector<Eigen::Vector3d> centroids, normals;
+  Eigen::VectorXd areas;
+  Eigen::MatrixXd mode_normals;  ///< panels × modes
+  std::vector<Mode> modes;
+};
+BemBody make_body(const meshes::PanelMesh& whole, const std::vector<Mode>& modes);
+
+/// ω = 0 and ω = ∞ are limits (free surface φ_z = 0, resp. φ = 0); otherwise a finite frequency.
+struct Problem {
+  enum class Kind { Finite, Zero, Infinite };
+  Kind kind = Kind::Finite;
+  double omega = 0.0;                ///< rad/s
+  std::vector<double> headings_rad;  ///< wave headings (finite frequencies only)
+};
+
+struct FrequencyResult {
+  Problem problem;
+  Eigen::MatrixXd added_mass, damping;         ///< modes × modes, SI
+  Eigen::MatrixXcd excitation;                 ///< modes × headings, per unit wave amplitude
+  Eigen::MatrixXcd froude_krylov, scattering;  ///< its two parts
+};
+
+class Solver {
+ public:
+  Solver(BemBody body, meshes::Water water);
+  FrequencyResult solve(const Problem& problem) const;
+  const BemBody& body() const { return body_; }
+  /// Bytes the dense matrices of one frequency take.
+  double memory_bytes() const;
+
+ private:
+  BemBody body_;
+  meshes::Water water_;
+};
+
+}  // namespace bemgen

@@ -1,0 +1,90 @@
+// The radiation–diffraction solver on the floating hemisphere (examples/hemisphere, 944 panels)
+// against Hulme (1982), J. Fluid Mech. 121, tables 1 (heave) and 2 (surge), as transcribed in
+// MarineHydro.jl paper/HulmeData.jl (heave also in LHEEA Hulme_Heaving_Sphere); normalised as
+// A/(ρ 2πa³/3) and B/(ρ 2πa³ω/3) at Ka = ω²a/g. Plus physics checks that need no table.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <numbers>
+
+#include "bemgen/solver.hpp"
+#include "helpers.hpp"
+#include "meshes/build.hpp"
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+class Hemisphere : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    substructure_ = new meshes::Substructure(
+        meshes::load_substructure(test::source_dir() / "examples/hemisphere/substructure.yaml"));
+    const auto whole = meshes::build_mesh(*substructure_).whole;
+    solver_ = new bemgen::Solver(bemgen::make_body(whole, bemgen::rigid_modes(substructure_->reference_point)),
+                                 substructure_->water);
+  }
+  static void TearDownTestSuite() {
+    delete solver_;
+    delete substructure_;
+  }
+  static bemgen::FrequencyResult at(double ka, std::vector<double> headings = {}) {
+    bemgen::Problem p;
+    p.omega = std::sqrt(ka * substructure_->water.gravity);
+    p.headings_rad = std::move(headings);
+    return solver_->solve(p);
+  }
+  static double scale() { return substructure_->water.density * 2.0 * kPi / 3.0; }
+  static meshes::Substructure* substructure_;
+  static bemgen::Solver* solver_;
+};
+meshes::Substructure* Hemisphere::substructure_ = nullptr;
+bemgen::Solver* Hemisphere::solver_ = nullptr;
+
+struct HulmeRow {
+  double ka, heave_a, heave_b, surge_a, surge_b;
+};
+// Hulme (1982) tables 1 and 2 at the frequencies tested.
+constexpr HulmeRow kHulme[] = {{0.5, 0.5861, 0.3391, 0.6439, 0.0987},
+                               {1.0, 0.4284, 0.2484, 0.5740, 0.3535},
+                               {2.0, 0.3884, 0.1031, 0.2493, 0.3424}};
+
+// 944 panels give 2–3 % (first-order convergence: 4–5 % at 272 panels); the 2 % of issue #4
+// needs ~2,000 panels, which waits for the fast Green function.
+TEST_F(Hemisphere, RadiationMatchesHulme) {
+  for (const auto& row : kHulme) {
+    const auto r = at(row.ka);
+    const double omega = r.problem.omega;
+    EXPECT_NEAR(r.added_mass(2, 2) / scale(), row.heave_a, 0.03 * row.heave_a) << "ka " << row.ka;
+    EXPECT_NEAR(r.damping(2, 2) / scale() / omega, row.heave_b, 0.03 * row.heave_b + 0.003) << "ka " << row.ka;
+    EXPECT_NEAR(r.added_mass(0, 0) / scale(), row.surge_a, 0.03 * row.surge_a) << "ka " << row.ka;
+    EXPECT_NEAR(r.damping(0, 0) / scale() / omega, row.surge_b, 0.03 * row.surge_b + 0.003) << "ka " << row.ka;
+    // Symmetry of the coupled matrices and a non-negative damping matrix.
+    EXPECT_LT((r.added_mass - r.added_mass.transpose()).norm(), 0.01 * r.added_mass.norm());
+    EXPECT_LT((r.damping - r.damping.transpose()).norm(), 0.01 * r.damping.norm());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (r.damping + r.damping.transpose()));
+    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * r.damping.norm());
+  }
+}
+
+TEST_F(Hemisphere, LongWavesExciteTheHydrostaticForce) {
+  // As K → 0 the heave exciting force tends to ρ g A_wp (Froude–Krylov of a long wave).
+  const auto r = at(0.005, {0.0});
+  const double hydrostatic = substructure_->water.density * substructure_->water.gravity * kPi;
+  EXPECT_NEAR(std::abs(r.excitation(2, 0)), hydrostatic, 0.02 * hydrostatic);
+  EXPECT_NEAR(std::abs(r.excitation(1, 0)), 0.0, 1e-6 * hydrostatic);  // no sway in a head sea
+}
+
+TEST_F(Hemisphere, LimitsBracketTheFrequencyRange) {
+  bemgen::Problem zero, infinity;
+  zero.kind = bemgen::Problem::Kind::Zero;
+  infinity.kind = bemgen::Problem::Kind::Infinite;
+  const auto a0 = solver_->solve(zero).added_mass, ainf = solver_->solve(infinity).added_mass;
+  // Hulme: heave A → 0.8310 as Ka → 0 (LHEEA's table, kA = 0), surge A(∞) = 0.2732 (table 2).
+  EXPECT_NEAR(a0(2, 2) / scale(), 0.8310, 0.03 * 0.8310);
+  EXPECT_NEAR(ainf(0, 0) / scale(), 0.2732, 0.05 * 0.2732);
+  // Between the limits: heave A(ω) at Ka = 2 lies below both (Hulme's minimum near Ka = 1.8).
+  EXPECT_LT(at(2.0).added_mass(2, 2), std::min(a0(2, 2), ainf(2, 2)));
+}
+
+}  // namespace
