@@ -19,7 +19,7 @@ std::vector<Mode> rigid_modes(const Eigen::Vector3d& reference, int component, c
   const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   std::vector<Mode> modes;
   for (int k = 0; k < 6; ++k) {
-    modes.push_back({prefix + names[k], k < 3, component, reference, Eigen::Vector3d::Unit(k % 3)});
+    modes.push_back({prefix + names[k], k < 3, component, reference, Eigen::Vector3d::Unit(k % 3), true});
   }
   return modes;
 }
@@ -36,6 +36,7 @@ BemBody make_body(const meshes::PanelMesh& whole, const std::vector<Mode>& modes
     for (int c = 0; c < p.vertex_count; ++c) p.vertex[c] = whole.vertex(i, c);
     const auto g = whole.geometry(i);
     body.panels.push_back(p);
+    body.components.push_back(whole.panels[i].component);
     body.centroids.push_back(g.centroid);
     body.normals.push_back(g.normal);
     body.areas[static_cast<Eigen::Index>(i)] = g.area;

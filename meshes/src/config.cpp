@@ -45,6 +45,38 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   }
 }
 
+ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& path,
+                                                const std::vector<std::string>& overrides) {
+  ConfigNode root = load_file(path);
+  for (const auto& assignment : overrides) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw InputError(fmt::format("--set expects key=value (e.g. reference_length=2), got '{}'", assignment));
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(assignment.substr(equals + 1));
+    } catch (const YAML::Exception& e) {
+      throw InputError(fmt::format("--set {}: invalid YAML value: {}", assignment, e.msg));
+    }
+    // Walk (and create) the nested maps of a dotted key.
+    std::vector<YAML::Node> chain{root.node_};
+    std::string key = assignment.substr(0, equals);
+    std::size_t start = 0;
+    while (true) {
+      const auto dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (dot == std::string::npos) {
+        chain.back()[part] = value;
+        break;
+      }
+      chain.push_back(chain.back()[part]);
+      start = dot + 1;
+    }
+  }
+  return root;
+}
+
 ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
   try {
     return ConfigNode(YAML::Load(text), std::make_shared<const Source>(Source{origin}), "");
@@ -159,7 +191,7 @@ Eigen::Vector3d ConfigNode::vector3_or(const std::string& key, const Eigen::Vect
 std::filesystem::path ConfigNode::path(const std::string& key) const {
   const std::filesystem::path given = string(key);
   if (given.is_absolute()) return given;
-  return source_->file.parent_path() / given;
+  return (source_->file.parent_path() / given).lexically_normal();
 }
 
 }  // namespace meshes

@@ -27,6 +27,7 @@ struct Mode {
   int component = -1;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  bool rigid = false;  ///< one of the 6 rigid modes of a body (rigid_modes), not a generalized mode
   Eigen::Vector3d displacement(int panel_component, const Eigen::Vector3d& x) const;
 };
 
@@ -39,6 +40,7 @@ struct BemBody {
   std::vector<FlatPanel> panels;
   std::vector<Eigen::Vector3d> centroids, normals;
   Eigen::VectorXd areas;
+  std::vector<int> components;   ///< component of every panel
   Eigen::MatrixXd mode_normals;  ///< panels × modes
   std::vector<Mode> modes;
 };

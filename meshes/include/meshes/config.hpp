@@ -19,6 +19,9 @@ class ConfigNode {
  public:
   /// Parses `path`; a missing file or a YAML syntax error is an IoError / InputError.
   static ConfigNode load_file(const std::filesystem::path& path);
+  /// Parses `path` and then applies `key.path=value` overrides (values are YAML) before validation.
+  static ConfigNode load_file_with_overrides(const std::filesystem::path& path,
+                                             const std::vector<std::string>& overrides);
   /// Parses YAML text (for `--set key=value` overrides and tests); `origin` names it in errors.
   static ConfigNode load_string(const std::string& text, const std::string& origin);
 

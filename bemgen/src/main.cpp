@@ -1,0 +1,190 @@
+// bemgen: added mass, damping, exciting forces and hydrostatics of a substructure's modes by our own
+// low-order panel method, written as a WAMIT database (.1 .3 .hst) with a YAML sidecar.
+#include <fmt/format.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <numbers>
+
+#include "bemgen/case.hpp"
+#include "bemgen/hydrostatics.hpp"
+#include "bemgen/solver.hpp"
+#include "bemgen/wamit.hpp"
+#include "meshes/atomic_file.hpp"
+#include "meshes/build.hpp"
+#include "meshes/error.hpp"
+#include "meshes/json.hpp"
+
+namespace {
+
+using namespace bemgen;
+
+void emit_matrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
+  out << YAML::BeginSeq;
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << m(i, j);
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq;
+}
+
+std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& newman,
+                    const Eigen::VectorXd& f0, const meshes::MeshSummary& mesh) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  out << YAML::Comment("bemgen hydrodynamic database sidecar (SI units)") << YAML::BeginMap;
+  out << YAML::Key << "version" << YAML::Value << "bemgen 0.1.0";
+  out << YAML::Key << "ulen" << YAML::Value << c.reference_length;
+  out << YAML::Key << "density" << YAML::Value << c.substructure.water.density;
+  out << YAML::Key << "gravity" << YAML::Value << c.substructure.water.gravity;
+  out << YAML::Key << "depth" << YAML::Value
+      << (std::isinf(c.substructure.water.depth) ? std::string("inf") : fmt::format("{}", c.substructure.water.depth));
+  out << YAML::Key << "reference_point" << YAML::Value << YAML::Flow
+      << std::vector<double>(c.substructure.reference_point.data(), c.substructure.reference_point.data() + 3);
+  out << YAML::Key << "modes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& m : body.modes) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "type"
+        << YAML::Value << (m.translation ? "translation" : "rotation") << YAML::Key << "component" << YAML::Value
+        << (m.component < 0 ? std::string("all") : c.substructure.components[m.component].name) << YAML::Key << "point"
+        << YAML::Value << std::vector<double>(m.point.data(), m.point.data() + 3) << YAML::Key << "axis" << YAML::Value
+        << std::vector<double>(m.axis.data(), m.axis.data() + 3) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "components" << YAML::Value << YAML::BeginSeq;
+  for (std::size_t k = 0; k < mesh.components.size(); ++k) {
+    const auto& h = mesh.components[k];
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << mesh.component_names[k] << YAML::Key
+        << "volume" << YAML::Value << h.volume << YAML::Key << "cob" << YAML::Value
+        << std::vector<double>(h.cob.data(), h.cob.data() + 3) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "static_buoyancy" << YAML::Value << YAML::Flow
+      << std::vector<double>(f0.data(), f0.data() + f0.size());
+  out << YAML::Key << "hydrostatics" << YAML::Value;  // what the .hst holds
+  emit_matrix(out, stiffness);
+  out << YAML::Key << "hydrostatics_newman" << YAML::Value;  // Newman's formula for every mode
+  emit_matrix(out, newman);
+  out << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value
+      << c.mesh_path.string() << YAML::Key << "panels" << YAML::Value << mesh.panels << YAML::Key << "stored_panels"
+      << YAML::Value << mesh.stored_panels << YAML::Key << "symmetry" << YAML::Value << mesh.symmetry.name()
+      << YAML::EndMap;
+  out << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "formulation"
+      << YAML::Value << "source, constant panels, centroid collocation" << YAML::Key << "green_function" << YAML::Value
+      << "infinite depth" << YAML::Key << "irregular_frequencies" << YAML::Value << "none" << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+int run(const std::string& input, const std::vector<std::string>& overrides, bool json, bool quiet) {
+  const Case c = load_case(input, overrides);
+  const meshes::PanelMesh whole = c.mesh.symmetry.any() ? c.mesh.expanded() : c.mesh;
+  const Solver solver(make_body(whole, c.modes), c.substructure.water);
+  const double memory = solver.memory_bytes();
+  const double available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0.8 * available) {
+    throw meshes::InputError(
+        fmt::format("{}: {} panels need {:.1f} GB per frequency, more than 80 % of the {:.1f} GB "
+                    "of this machine; use a coarser mesh",
+                    input, whole.panel_count(), memory / 1e9, available / 1e9));
+  }
+  std::vector<Problem> problems;
+  if (c.include_limits) {
+    problems.push_back({Problem::Kind::Zero, 0.0, {}});
+    problems.push_back({Problem::Kind::Infinite, std::numeric_limits<double>::infinity(), {}});
+  }
+  std::vector<double> headings_rad;
+  for (double h : c.headings_deg) headings_rad.push_back(h * std::numbers::pi / 180.0);
+  for (double w : c.omegas) problems.push_back({Problem::Kind::Finite, w, headings_rad});
+  if (!quiet) {
+    fmt::print(stderr, "bemgen: {} panels, {} modes, {} headings, {} problems; {:.2f} GB per frequency\n",
+               whole.panel_count(), c.modes.size(), c.headings_deg.size(), problems.size(), memory / 1e9);
+  }
+
+  WamitDatabase db;
+  db.density = c.substructure.water.density;
+  db.gravity = c.substructure.water.gravity;
+  db.ulen = c.reference_length;
+  for (const auto& m : c.modes) db.rotational.push_back(!m.translation);
+  std::vector<std::string> failures;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const auto& p = problems[k];
+    const std::string label = p.kind == Problem::Kind::Zero       ? "omega = 0"
+                              : p.kind == Problem::Kind::Infinite ? "omega = inf"
+                                                                  : fmt::format("omega = {:.4g} rad/s", p.omega);
+    try {
+      const auto r = solver.solve(p);
+      if (!r.added_mass.allFinite() || !r.damping.allFinite())
+        throw std::runtime_error("non-finite result (singular system?)");
+      db.radiation.push_back({p.omega, r.added_mass, r.damping});
+      if (p.kind == Problem::Kind::Finite) db.excitation.push_back({p.omega, c.headings_deg, r.excitation});
+    } catch (const std::exception& e) {
+      failures.push_back(fmt::format("{} ({})", label, e.what()));
+    }
+    if (!quiet) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print(stderr, "bemgen: [{}/{}] {}  elapsed {:.1f} s, ETA {:.0f} s\n", k + 1, problems.size(), label, elapsed,
+                 elapsed / double(k + 1) * double(problems.size() - k - 1));
+    }
+  }
+  db.stiffness = database_hydrostatics(solver.body(), whole, c.substructure);
+  const Eigen::MatrixXd newman = newman_hydrostatics(solver.body(), db.density, db.gravity);
+  const Eigen::VectorXd f0 = static_buoyancy(solver.body(), db.density, db.gravity);
+  const auto mesh_summary = meshes::summarize(c.mesh, c.substructure.reference_point);
+
+  meshes::AtomicOutputs outputs;
+  auto with = [&](const char* extension) { return std::filesystem::path(c.output.string() + extension); };
+  outputs.write(with(".1"), [&](std::ostream& out) { write_wamit_1(out, db); });
+  outputs.write(with(".3"), [&](std::ostream& out) { write_wamit_3(out, db); });
+  outputs.write(with(".hst"), [&](std::ostream& out) { write_wamit_hst(out, db); });
+  outputs.write(with(".yaml"),
+                [&](std::ostream& out) { out << sidecar(c, solver.body(), db.stiffness, newman, f0, mesh_summary); });
+  outputs.commit();
+
+  if (json) {
+    meshes::JsonWriter j;
+    j.begin_object().key("modes").begin_array();
+    for (const auto& m : c.modes) j.value(m.name);
+    j.end_array()
+        .field("panels", static_cast<int>(whole.panel_count()))
+        .field("problems", static_cast<int>(problems.size()));
+    j.key("failed").begin_array();
+    for (const auto& f : failures) j.value(f);
+    j.end_array().field("output", c.output.string()).end_object();
+    fmt::print("{}\n", j.str());
+  } else if (!quiet) {
+    fmt::print("wrote {}.1 .3 .hst .yaml\n", c.output.string());
+  }
+  for (const auto& f : failures) fmt::print(stderr, "bemgen: error: the problem at {} failed\n", f);
+  return failures.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bemgen: added mass, damping, exciting forces and hydrostatics in WAMIT format"};
+  std::string input;
+  std::vector<std::string> overrides;
+  bool json = false, quiet = false;
+  app.add_option("case", input, "case YAML file")->required();
+  app.add_option("--set", overrides, "override a case key: key=value (YAML value), e.g. headings_deg=[0,90]");
+  app.add_flag("--json", json, "print a JSON summary");
+  app.add_flag("--quiet", quiet, "no progress lines");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return run(input, overrides, json, quiet);
+  } catch (const meshes::Error& e) {
+    fmt::print(stderr, "bemgen: error: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bemgen: internal error: {}\n", e.what());
+    return 2;
+  }
+}

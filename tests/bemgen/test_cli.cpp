@@ -1,0 +1,107 @@
+// The bemgen executable end to end on the hemisphere: the four outputs, and one clear sentence with
+// exit code != 0 and no output for every bad input the case can hold.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "helpers.hpp"
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+Run run(const std::string& tool, const std::string& arguments) {
+  static int calls = 0;
+  const auto dir = test::scratch_dir(fmt::format("bemgen-cli-{}-{}", ::getpid(), ++calls));
+  const int status = std::system(
+      fmt::format("{}/{} {} >{} 2>{}", BIN_DIR, tool, arguments, (dir / "out").string(), (dir / "err").string())
+          .c_str());
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
+}
+
+class BemgenCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::scratch_dir(fmt::format("bemgen-case-{}", ::getpid()));
+    std::ofstream(dir_ / "s.yaml") << "name: ball\nwater: {depth: inf}\ncomponents:\n  - name: ball\n"
+                                      "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
+    ASSERT_EQ(run("meshes", fmt::format("build {} -o {}", at("s.yaml"), at("ball.gdf"))).status, 0);
+  }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write_case(const std::string& extra, const std::string& name = "case.yaml") const {
+    std::ofstream(dir_ / name) << "substructure: s.yaml\nmesh: ball.gdf\nfrequencies: {omega: [1.0, 2.0]}\n"
+                                  "headings_deg: [0, 45]\noutput: out/ball\n"
+                               << extra;
+    return at(name);
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(BemgenCli, WritesTheDatabase) {
+  std::filesystem::create_directories(dir_ / "out");
+  const auto r = run("bemgen", write_case("") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* ext : {".1", ".3", ".hst", ".yaml"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / ("out/ball" + std::string(ext)))) << ext;
+  EXPECT_NE(r.out.find("\"modes\": [\"surge\""), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("[4/4]"), std::string::npos) << r.err;  // progress, limits included
+  std::ifstream three(dir_ / "out/ball.3");
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(three), {}, '\n'), 2 * 2 * 6);
+}
+
+TEST_F(BemgenCli, BadInputIsOneSentence) {
+  std::filesystem::create_directories(dir_ / "out");
+  // A mesh with its normals into the body, and one reaching above the waterline.
+  std::ofstream(dir_ / "inward.gdf")
+      << "t\n1 9.80665\n0 0\n1\n0 0 -1  1 0 -1  1 1 -1  0 1 -1\n";  // normal +z on a bottom
+  std::ofstream(dir_ / "inward.tags") << "# meshes tags v1\ncomponents 1\nball\npanels 1\n1\n";
+  std::ofstream(dir_ / "above.gdf") << "t\n1 9.80665\n0 0\n1\n0 0 -1  1 0 -1  1 0 1  0 0 1\n";
+  std::ofstream(dir_ / "above.tags") << "# meshes tags v1\ncomponents 1\nball\npanels 1\n1\n";
+  std::ofstream(dir_ / "other.modes") << "# shapefn modes v1\npanels 3 modes 0\n1 0 0 -1\n2 0 0 -1\n3 0 0 -1\n";
+  std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 50}\ncomponents:\n  - name: ball\n"
+                                           "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"frequencies: {omega: []}\n", "the frequency list is empty"},
+      {"headings_deg: [400]\n", "outside ±360"},
+      {"modes: other.modes\n", "has 3 panels but the mesh has"},
+      {"irregular_frequencies: lid\n", "lid is not available yet"},
+      {"colour: blue\n", "unknown key 'colour'"},
+  };
+  for (const auto& [extra, expected] : cases) {
+    // A key given twice is a YAML error; replace the defaults instead of repeating them.
+    std::string text = "substructure: s.yaml\nmesh: ball.gdf\noutput: out/ball\n";
+    if (extra.rfind("frequencies", 0) != 0) text += "frequencies: {omega: [1.0]}\n";
+    if (extra.rfind("headings_deg", 0) != 0) text += "headings_deg: [0]\n";
+    std::ofstream(dir_ / "bad.yaml") << text << extra;
+    const auto r = run("bemgen", at("bad.yaml"));
+    EXPECT_EQ(r.status, 1) << extra;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
+  }
+  for (const auto& [mesh, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"inward.gdf", "normals point into the body"}, {"above.gdf", "above the waterline"}}) {
+    std::ofstream(dir_ / "bad.yaml") << "substructure: s.yaml\nmesh: " << mesh
+                                     << "\nfrequencies: {omega: [1.0]}\noutput: out/ball\n";
+    const auto r = run("bemgen", at("bad.yaml"));
+    EXPECT_EQ(r.status, 1) << mesh;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+  }
+  std::ofstream(dir_ / "bad.yaml")
+      << "substructure: s-finite.yaml\nmesh: ball.gdf\nfrequencies: {omega: [1.0]}\noutput: out/ball\n";
+  const auto finite = run("bemgen", at("bad.yaml"));
+  EXPECT_EQ(finite.status, 1);
+  EXPECT_NE(finite.err.find("only infinite depth"), std::string::npos) << finite.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
+}
+
+}  // namespace
