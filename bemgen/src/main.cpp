@@ -115,8 +115,11 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
     const std::string label = p.kind == Problem::Kind::Zero       ? "omega = 0"
                               : p.kind == Problem::Kind::Infinite ? "omega = inf"
                                                                   : fmt::format("omega = {:.4g} rad/s", p.omega);
+    double assembly = 0.0, solve = 0.0;
     try {
       const auto r = solver.solve(p);
+      assembly = r.assembly_seconds;
+      solve = r.solve_seconds;
       if (!r.added_mass.allFinite() || !r.damping.allFinite())
         throw std::runtime_error("non-finite result (singular system?)");
       db.radiation.push_back({p.omega, r.added_mass, r.damping});
@@ -126,8 +129,8 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
     }
     if (!quiet) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      fmt::print(stderr, "bemgen: [{}/{}] {}  elapsed {:.1f} s, ETA {:.0f} s\n", k + 1, problems.size(), label, elapsed,
-                 elapsed / double(k + 1) * double(problems.size() - k - 1));
+      fmt::print(stderr, "bemgen: [{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n", k + 1,
+                 problems.size(), label, assembly, solve, elapsed, elapsed / double(k + 1) * double(problems.size() - k - 1));
     }
   }
   db.stiffness = database_hydrostatics(solver.body(), whole, c.substructure);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <chrono>
 #include <cmath>
 
 #include "meshes/error.hpp"
@@ -70,6 +71,7 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   // for ω → ∞ (φ = 0 on the free surface).
   const double image_sign = problem.kind == Problem::Kind::Infinite ? -1.0 : 1.0;
 
+  const auto started = std::chrono::steady_clock::now();
   Eigen::MatrixXcd potential(n, n), normal_velocity(n, n);
 #pragma omp parallel for schedule(dynamic, 8)
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -99,6 +101,7 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     }
   }
 
+  const auto assembled = std::chrono::steady_clock::now();
   const auto modes = static_cast<Eigen::Index>(body_.modes.size());
   const auto headings = finite ? static_cast<Eigen::Index>(problem.headings_rad.size()) : 0;
   Eigen::MatrixXcd rhs(n, modes + headings), incident(n, headings);
@@ -132,6 +135,8 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     result.scattering = factor * (weights.transpose() * phi.rightCols(headings));
     result.excitation = result.froude_krylov + result.scattering;
   }
+  result.assembly_seconds = std::chrono::duration<double>(assembled - started).count();
+  result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - assembled).count();
   return result;
 }
 

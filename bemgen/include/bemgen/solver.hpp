@@ -59,6 +59,7 @@ struct FrequencyResult {
   Eigen::MatrixXd added_mass, damping;         ///< modes × modes, SI
   Eigen::MatrixXcd excitation;                 ///< modes × headings, per unit wave amplitude
   Eigen::MatrixXcd froude_krylov, scattering;  ///< its two parts
+  double assembly_seconds = 0.0, solve_seconds = 0.0;  ///< influence matrices; LU, back-substitution, forces
 };
 
 class Solver {
