@@ -4,7 +4,7 @@ find_package(OpenMP REQUIRED)
 add_library(bemgen src/case.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
                    src/wamit.cpp)
 target_include_directories(bemgen PUBLIC include)
-target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options)
+target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options lapacke openblas)
 
 add_executable(bemgen_cli src/main.cpp)
 set_target_properties(bemgen_cli PROPERTIES OUTPUT_NAME bemgen)

@@ -31,8 +31,11 @@ void emit_matrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
   out << YAML::EndSeq;
 }
 
+// Per frequency: ω and max |X_Haskind − X_direct| / max |X_direct|.
+using HaskindCheck = std::vector<std::pair<double, double>>;
+
 std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& newman,
-                    const Eigen::VectorXd& f0, const meshes::MeshSummary& mesh) {
+                    const Eigen::VectorXd& f0, const meshes::MeshSummary& mesh, const HaskindCheck& haskind) {
   YAML::Emitter out;
   out.SetDoublePrecision(12);
   out << YAML::Comment("bemgen hydrodynamic database sidecar (SI units)") << YAML::BeginMap;
@@ -67,6 +70,12 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
   emit_matrix(out, stiffness);
   out << YAML::Key << "hydrostatics_newman" << YAML::Value;  // Newman's formula for every mode
   emit_matrix(out, newman);
+  out << YAML::Key << "haskind_vs_direct" << YAML::Value << YAML::BeginSeq;
+  for (const auto& [omega, difference] : haskind) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "omega" << YAML::Value << omega << YAML::Key
+        << "max_relative_difference" << YAML::Value << difference << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
   out << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value
       << c.mesh_path.string() << YAML::Key << "panels" << YAML::Value << mesh.panels << YAML::Key << "stored_panels"
       << YAML::Value << mesh.stored_panels << YAML::Key << "symmetry" << YAML::Value << mesh.symmetry.name()
@@ -109,6 +118,7 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   db.ulen = c.reference_length;
   for (const auto& m : c.modes) db.rotational.push_back(!m.translation);
   std::vector<std::string> failures;
+  HaskindCheck haskind;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < problems.size(); ++k) {
     const auto& p = problems[k];
@@ -123,14 +133,19 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
       if (!r.added_mass.allFinite() || !r.damping.allFinite())
         throw std::runtime_error("non-finite result (singular system?)");
       db.radiation.push_back({p.omega, r.added_mass, r.damping});
-      if (p.kind == Problem::Kind::Finite) db.excitation.push_back({p.omega, c.headings_deg, r.excitation});
+      if (p.kind == Problem::Kind::Finite) {
+        db.excitation.push_back({p.omega, c.headings_deg, r.excitation});
+        haskind.emplace_back(p.omega,
+                             (r.haskind - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff());
+      }
     } catch (const std::exception& e) {
       failures.push_back(fmt::format("{} ({})", label, e.what()));
     }
     if (!quiet) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      fmt::print(stderr, "bemgen: [{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n", k + 1,
-                 problems.size(), label, assembly, solve, elapsed, elapsed / double(k + 1) * double(problems.size() - k - 1));
+      fmt::print(stderr, "bemgen: [{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n",
+                 k + 1, problems.size(), label, assembly, solve, elapsed,
+                 elapsed / double(k + 1) * double(problems.size() - k - 1));
     }
   }
   db.stiffness = database_hydrostatics(solver.body(), whole, c.substructure);
@@ -143,8 +158,9 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   outputs.write(with(".1"), [&](std::ostream& out) { write_wamit_1(out, db); });
   outputs.write(with(".3"), [&](std::ostream& out) { write_wamit_3(out, db); });
   outputs.write(with(".hst"), [&](std::ostream& out) { write_wamit_hst(out, db); });
-  outputs.write(with(".yaml"),
-                [&](std::ostream& out) { out << sidecar(c, solver.body(), db.stiffness, newman, f0, mesh_summary); });
+  outputs.write(with(".yaml"), [&](std::ostream& out) {
+    out << sidecar(c, solver.body(), db.stiffness, newman, f0, mesh_summary, haskind);
+  });
   outputs.commit();
 
   if (json) {

@@ -3,9 +3,15 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
+// LAPACKE's complex type is std::complex<double> in C++, layout-compatible with Eigen's.
+#define lapack_complex_float std::complex<float>
+#define lapack_complex_double std::complex<double>
+#include <lapacke.h>
+
 #include <chrono>
 #include <cmath>
+#include <complex>
+#include <vector>
 
 #include "meshes/error.hpp"
 
@@ -118,8 +124,17 @@ FrequencyResult Solver::solve(const Problem& problem) const {
       rhs(i, modes + h) = -body_.normals[i].cast<Complex>().dot(grad);
     }
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(normal_velocity);
-  const Eigen::MatrixXcd strengths = lu.solve(rhs);
+  // Dense complex LU through LAPACK (OpenBLAS): one factorization for every mode and heading.
+  Eigen::MatrixXcd strengths = rhs;
+  {
+    std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
+    const auto lapack_n = static_cast<lapack_int>(n);
+    if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, lapack_n, lapack_n, normal_velocity.data(), lapack_n, pivots.data()) != 0) {
+      throw std::runtime_error("the influence matrix is singular");
+    }
+    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', lapack_n, static_cast<lapack_int>(strengths.cols()), normal_velocity.data(),
+                   lapack_n, pivots.data(), strengths.data(), lapack_n);
+  }
   const Eigen::MatrixXcd phi = potential * strengths;
 
   // ∬ f (U_i·n) dS by the centroid rule.
@@ -134,6 +149,13 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     result.froude_krylov = factor * (weights.transpose() * incident);
     result.scattering = factor * (weights.transpose() * phi.rightCols(headings));
     result.excitation = result.froude_krylov + result.scattering;
+    // Haskind: Green's identity between φ_S and φ_i turns ∬ φ_S ∂φ_i/∂n into −∬ φ_i ∂φ_I/∂n, so
+    // X_i = iωρ ∬ (φ_I ∂φ_i/∂n − φ_i ∂φ_I/∂n) dS needs no diffraction solution.
+    const Eigen::MatrixXcd incident_normal_velocity = -rhs.rightCols(headings);
+    const Eigen::MatrixXcd radiation_potentials =
+        phi.leftCols(modes).array().colwise() * body_.areas.cast<Complex>().array();
+    result.haskind =
+        factor * (weights.transpose() * incident - radiation_potentials.transpose() * incident_normal_velocity);
   }
   result.assembly_seconds = std::chrono::duration<double>(assembled - started).count();
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - assembled).count();

@@ -53,7 +53,7 @@ constexpr HulmeRow kHulme[] = {{0.5, 0.5861, 0.3391, 0.6439, 0.0987},
 // needs ~2,000 panels, which waits for the fast Green function.
 TEST_F(Hemisphere, RadiationMatchesHulme) {
   for (const auto& row : kHulme) {
-    const auto r = at(row.ka);
+    const auto r = at(row.ka, {0.0, 0.6});
     const double omega = r.problem.omega;
     EXPECT_NEAR(r.added_mass(2, 2) / scale(), row.heave_a, 0.03 * row.heave_a) << "ka " << row.ka;
     EXPECT_NEAR(r.damping(2, 2) / scale() / omega, row.heave_b, 0.03 * row.heave_b + 0.003) << "ka " << row.ka;
@@ -64,6 +64,13 @@ TEST_F(Hemisphere, RadiationMatchesHulme) {
     EXPECT_LT((r.damping - r.damping.transpose()).norm(), 0.01 * r.damping.norm());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (r.damping + r.damping.transpose()));
     EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * r.damping.norm());
+    // Haskind (radiation potentials only) = pressure integration of the diffraction solution.
+    for (int mode : {0, 1, 2, 4}) {
+      for (int h = 0; h < 2; ++h) {
+        EXPECT_LT(std::abs(r.haskind(mode, h) - r.excitation(mode, h)), 0.02 * r.excitation.col(h).norm())
+            << "ka " << row.ka << " mode " << mode;
+      }
+    }
   }
 }
 

@@ -56,9 +56,10 @@ struct Problem {
 
 struct FrequencyResult {
   Problem problem;
-  Eigen::MatrixXd added_mass, damping;         ///< modes × modes, SI
-  Eigen::MatrixXcd excitation;                 ///< modes × headings, per unit wave amplitude
-  Eigen::MatrixXcd froude_krylov, scattering;  ///< its two parts
+  Eigen::MatrixXd added_mass, damping;                 ///< modes × modes, SI
+  Eigen::MatrixXcd excitation;                         ///< modes × headings, per unit wave amplitude
+  Eigen::MatrixXcd froude_krylov, scattering;          ///< its two parts
+  Eigen::MatrixXcd haskind;                            ///< the exciting force by the Haskind relation (a check)
   double assembly_seconds = 0.0, solve_seconds = 0.0;  ///< influence matrices; LU, back-substitution, forces
 };
 
