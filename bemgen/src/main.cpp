@@ -35,7 +35,8 @@ void emit_matrix(YAML::Emitter& out, const Eigen::MatrixXd& m) {
 using HaskindCheck = std::vector<std::pair<double, double>>;
 
 std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& newman,
-                    const Eigen::VectorXd& f0, const meshes::MeshSummary& mesh, const HaskindCheck& haskind) {
+                    const Eigen::VectorXd& f0, const meshes::MeshSummary& mesh, const HaskindCheck& haskind,
+                    const std::string& solved_symmetry) {
   YAML::Emitter out;
   out.SetDoublePrecision(12);
   out << YAML::Comment("bemgen hydrodynamic database sidecar (SI units)") << YAML::BeginMap;
@@ -82,7 +83,8 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
       << YAML::EndMap;
   out << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "formulation"
       << YAML::Value << "source, constant panels, centroid collocation" << YAML::Key << "green_function" << YAML::Value
-      << "infinite depth" << YAML::Key << "irregular_frequencies" << YAML::Value << "none" << YAML::EndMap;
+      << "infinite depth" << YAML::Key << "irregular_frequencies" << YAML::Value << "none" << YAML::Key
+      << "symmetry_solved" << YAML::Value << solved_symmetry << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -90,7 +92,8 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
 int run(const std::string& input, const std::vector<std::string>& overrides, bool json, bool quiet) {
   const Case c = load_case(input, overrides);
   const meshes::PanelMesh whole = c.mesh.symmetry.any() ? c.mesh.expanded() : c.mesh;
-  const Solver solver(make_body(whole, c.modes), c.substructure.water);
+  const BemBody full = make_body(whole, c.modes);  // hydrostatics integrate over every panel
+  const Solver solver(make_body(c.mesh, c.modes), c.substructure.water);
   const double memory = solver.memory_bytes();
   const double available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   if (memory > 0.8 * available) {
@@ -108,8 +111,11 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   for (double h : c.headings_deg) headings_rad.push_back(h * std::numbers::pi / 180.0);
   for (double w : c.omegas) problems.push_back({Problem::Kind::Finite, w, headings_rad});
   if (!quiet) {
-    fmt::print(stderr, "bemgen: {} panels, {} modes, {} headings, {} problems; {:.2f} GB per frequency\n",
-               whole.panel_count(), c.modes.size(), c.headings_deg.size(), problems.size(), memory / 1e9);
+    fmt::print(
+        stderr,
+        "bemgen: {} panels ({} solved, symmetry {}), {} modes, {} headings, {} problems; {:.2f} GB per frequency\n",
+        whole.panel_count(), solver.body().panels.size(), solver.body().symmetry.name(), c.modes.size(),
+        c.headings_deg.size(), problems.size(), memory / 1e9);
   }
 
   WamitDatabase db;
@@ -148,9 +154,9 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
                  elapsed / double(k + 1) * double(problems.size() - k - 1));
     }
   }
-  db.stiffness = database_hydrostatics(solver.body(), whole, c.substructure);
-  const Eigen::MatrixXd newman = newman_hydrostatics(solver.body(), db.density, db.gravity);
-  const Eigen::VectorXd f0 = static_buoyancy(solver.body(), db.density, db.gravity);
+  db.stiffness = database_hydrostatics(full, whole, c.substructure);
+  const Eigen::MatrixXd newman = newman_hydrostatics(full, db.density, db.gravity);
+  const Eigen::VectorXd f0 = static_buoyancy(full, db.density, db.gravity);
   const auto mesh_summary = meshes::summarize(c.mesh, c.substructure.reference_point);
 
   meshes::AtomicOutputs outputs;
@@ -159,7 +165,7 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   outputs.write(with(".3"), [&](std::ostream& out) { write_wamit_3(out, db); });
   outputs.write(with(".hst"), [&](std::ostream& out) { write_wamit_hst(out, db); });
   outputs.write(with(".yaml"), [&](std::ostream& out) {
-    out << sidecar(c, solver.body(), db.stiffness, newman, f0, mesh_summary, haskind);
+    out << sidecar(c, full, db.stiffness, newman, f0, mesh_summary, haskind, solver.body().symmetry.name());
   });
   outputs.commit();
 

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "meshes/error.hpp"
+#include "meshes/symmetry.hpp"
+#include "shapefn/shape_functions.hpp"
 
 namespace bemgen {
 
@@ -31,25 +33,46 @@ std::vector<Mode> rigid_modes(const Eigen::Vector3d& reference, int component, c
   return modes;
 }
 
-BemBody make_body(const meshes::PanelMesh& whole, const std::vector<Mode>& modes) {
+BemBody make_body(const meshes::PanelMesh& mesh, const std::vector<Mode>& modes) {
+  const meshes::PanelMesh whole = mesh.symmetry.any() ? mesh.expanded() : mesh;
   BemBody body;
-  const auto n = whole.panel_count();
+  body.modes = modes;
+  std::vector<std::array<int, 2>> signs(modes.size(), {1, 1});
+  meshes::SymmetryPlanes used;
+  for (int axis : {1, 0}) {
+    const bool wanted = axis == 1 ? mesh.symmetry.xz : mesh.symmetry.yz;
+    if (!wanted) continue;
+    bool all_respect = true;
+    std::vector<int> axis_signs;
+    for (const auto& m : modes) {
+      const auto c = shapefn::classify_field(
+          [&m](int component, const Eigen::Vector3d& x) { return m.displacement(component, x); }, whole, axis);
+      all_respect &= c != shapefn::ModeSymmetry::Breaks;
+      axis_signs.push_back(c == shapefn::ModeSymmetry::Antisymmetric ? -1 : 1);
+    }
+    if (!all_respect) continue;
+    (axis == 1 ? used.xz : used.yz) = true;
+    for (std::size_t j = 0; j < modes.size(); ++j) signs[j][axis == 1 ? 0 : 1] = axis_signs[j];
+  }
+  body.symmetry = used;
+  body.mode_signs = signs;
+  const meshes::PanelMesh stored = meshes::reduce_by_symmetry(whole, used);
+  const auto n = stored.panel_count();
   body.areas.resize(static_cast<Eigen::Index>(n));
   body.mode_normals.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(modes.size()));
-  body.modes = modes;
   for (std::size_t i = 0; i < n; ++i) {
     FlatPanel p;
-    p.vertex_count = whole.panels[i].vertex_count();
-    for (int c = 0; c < p.vertex_count; ++c) p.vertex[c] = whole.vertex(i, c);
-    const auto g = whole.geometry(i);
+    p.vertex_count = stored.panels[i].vertex_count();
+    for (int c = 0; c < p.vertex_count; ++c) p.vertex[c] = stored.vertex(i, c);
+    const auto g = stored.geometry(i);
     body.panels.push_back(p);
-    body.components.push_back(whole.panels[i].component);
+    body.components.push_back(stored.panels[i].component);
     body.centroids.push_back(g.centroid);
     body.normals.push_back(g.normal);
     body.areas[static_cast<Eigen::Index>(i)] = g.area;
     for (std::size_t j = 0; j < modes.size(); ++j) {
       body.mode_normals(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          modes[j].displacement(whole.panels[i].component, g.centroid).dot(g.normal);
+          modes[j].displacement(stored.panels[i].component, g.centroid).dot(g.normal);
     }
   }
   return body;
@@ -63,11 +86,40 @@ Solver::Solver(BemBody body, meshes::Water water) : body_(std::move(body)), wate
 }
 
 double Solver::memory_bytes() const {
+  // Potential and normal-velocity influence of every image of the stored panels, plus one class's sum.
   const double n = static_cast<double>(body_.panels.size());
-  return 2.0 * n * n * sizeof(Complex);  // influence of potential and of normal velocity
+  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex);
 }
 
+namespace {
+
+// An element of the symmetry group: reflections about x = 0 and/or y = 0.
+struct Reflection {
+  bool x = false, y = false;
+  Eigen::Vector3d operator()(Eigen::Vector3d p) const {
+    if (x) p.x() = -p.x();
+    if (y) p.y() = -p.y();
+    return p;
+  }
+  Eigen::Vector3cd operator()(Eigen::Vector3cd p) const {
+    if (x) p.x() = -p.x();
+    if (y) p.y() = -p.y();
+    return p;
+  }
+  /// The character of this element in the class with signs (about xz, about yz).
+  int character(const std::array<int, 2>& signs) const { return (y ? signs[0] : 1) * (x ? signs[1] : 1); }
+};
+
+FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
+  FlatPanel image = panel;
+  for (auto& v : image.vertex) v = g(v);
+  return image;
+}
+
+}  // namespace
+
 FrequencyResult Solver::solve(const Problem& problem) const {
+  const auto started = std::chrono::steady_clock::now();
   const auto n = static_cast<Eigen::Index>(body_.panels.size());
   const double g = water_.gravity, rho = water_.density;
   const double omega = problem.omega;
@@ -77,85 +129,146 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   // for ω → ∞ (φ = 0 on the free surface).
   const double image_sign = problem.kind == Problem::Kind::Infinite ? -1.0 : 1.0;
 
-  const auto started = std::chrono::steady_clock::now();
-  Eigen::MatrixXcd potential(n, n), normal_velocity(n, n);
+  std::vector<Reflection> group{{false, false}};
+  if (body_.symmetry.xz) group.push_back({false, true});
+  if (body_.symmetry.yz) group.push_back({true, false});
+  if (body_.symmetry.xz && body_.symmetry.yz) group.push_back({true, true});
+  const double order = static_cast<double>(group.size());
+
+  // Influence of every image of every stored panel on every stored collocation point.
+  std::vector<Eigen::MatrixXcd> potential(group.size(), Eigen::MatrixXcd(n, n)),
+      normal_velocity(group.size(), Eigen::MatrixXcd(n, n));
+  for (std::size_t e = 0; e < group.size(); ++e) {
+    const Reflection& r = group[e];
+    auto& S = potential[e];
+    auto& D = normal_velocity[e];
 #pragma omp parallel for schedule(dynamic, 8)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector3d& x = body_.centroids[i];
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const auto direct = rankine_source(body_.panels[j], x, i == j);
-      const auto image = rankine_source(mirrored(body_.panels[j]), x);
-      potential(i, j) = direct.potential + image_sign * image.potential;
-      normal_velocity(i, j) = body_.normals[i].dot(direct.gradient + image_sign * image.gradient);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Vector3d& x = body_.centroids[i];
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const FlatPanel source = reflected(body_.panels[j], r);
+        const auto direct = rankine_source(source, x, e == 0 && i == j);
+        const auto image = rankine_source(mirrored(source), x);
+        S(i, j) = direct.potential + image_sign * image.potential;
+        D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * image.gradient);
+      }
     }
-  }
-  if (finite) {
-    // The wave part by a one-point rule (it is smooth over a panel). G(x, ξ) = G(ξ, x) with
-    // collocation at the centroids, so each pair is evaluated once: the gradient with respect to
-    // the other point has the opposite horizontal part and the same vertical part.
+    if (!finite) continue;
+      // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
+      // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
+      // reversed horizontal part and the same vertical part.
 #pragma omp parallel for schedule(dynamic, 8)
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = i; j < n; ++j) {
-        const auto wave = infinite_depth_wave_term(body_.centroids[i], body_.centroids[j], K);
-        potential(i, j) += body_.areas[j] * wave.value;
-        normal_velocity(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
+        const auto wave = infinite_depth_wave_term(body_.centroids[i], r(body_.centroids[j]), K);
+        S(i, j) += body_.areas[j] * wave.value;
+        D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
         if (j == i) continue;
-        const Eigen::Vector3cd mirrored_gradient(-wave.gradient.x(), -wave.gradient.y(), wave.gradient.z());
-        potential(j, i) += body_.areas[i] * wave.value;
-        normal_velocity(j, i) += body_.areas[i] * body_.normals[j].cast<Complex>().dot(mirrored_gradient);
+        Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
+        other.z() = wave.gradient.z();
+        S(j, i) += body_.areas[i] * wave.value;
+        D(j, i) += body_.areas[i] * body_.normals[j].cast<Complex>().dot(other);
+      }
+    }
+  }
+  const auto assembled = std::chrono::steady_clock::now();
+
+  const auto modes = static_cast<Eigen::Index>(body_.modes.size());
+  const auto headings = finite ? static_cast<Eigen::Index>(problem.headings_rad.size()) : 0;
+  // The incident wave and its normal velocity at every image of every stored centroid.
+  const auto incident_at = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double beta, Complex& phi,
+                               Complex& dphi_dn) {
+    phi = Complex(0.0, g / omega) * std::exp(K * x.z()) *
+          std::exp(Complex(0.0, -K * (x.x() * std::cos(beta) + x.y() * std::sin(beta))));
+    dphi_dn = phi * (Complex(0.0, -K * std::cos(beta)) * normal.x() + Complex(0.0, -K * std::sin(beta)) * normal.y() +
+                     K * normal.z());
+  };
+  std::vector<Eigen::MatrixXcd> incident(group.size(), Eigen::MatrixXcd(n, headings)),
+      incident_normal(group.size(), Eigen::MatrixXcd(n, headings));
+  for (std::size_t e = 0; e < group.size(); ++e) {
+    for (Eigen::Index h = 0; h < headings; ++h) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        incident_at(group[e](body_.centroids[i]), group[e](body_.normals[i]), problem.headings_rad[h],
+                    incident[e](i, h), incident_normal[e](i, h));
       }
     }
   }
 
-  const auto assembled = std::chrono::steady_clock::now();
-  const auto modes = static_cast<Eigen::Index>(body_.modes.size());
-  const auto headings = finite ? static_cast<Eigen::Index>(problem.headings_rad.size()) : 0;
-  Eigen::MatrixXcd rhs(n, modes + headings), incident(n, headings);
-  rhs.leftCols(modes) = body_.mode_normals.cast<Complex>();
-  for (Eigen::Index h = 0; h < headings; ++h) {
-    const double beta = problem.headings_rad[h];
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Vector3d& x = body_.centroids[i];
-      const Complex phi = Complex(0.0, g / omega) * std::exp(K * x.z()) *
-                          std::exp(Complex(0.0, -K * (x.x() * std::cos(beta) + x.y() * std::sin(beta))));
-      const Eigen::Vector3cd grad =
-          phi * Eigen::Vector3cd(Complex(0.0, -K * std::cos(beta)), Complex(0.0, -K * std::sin(beta)), K);
-      incident(i, h) = phi;
-      rhs(i, modes + h) = -body_.normals[i].cast<Complex>().dot(grad);
+  // One LU per symmetry class; radiation of the modes of that class and the class's part of every
+  // diffraction problem. Classes are the sign pairs (about xz, about yz).
+  std::vector<std::array<int, 2>> classes;
+  for (int a : {1, -1}) {
+    for (int b : {1, -1}) {
+      if ((a < 0 && !body_.symmetry.xz) || (b < 0 && !body_.symmetry.yz)) continue;
+      classes.push_back({a, b});
     }
   }
-  // Dense complex LU through LAPACK (OpenBLAS): one factorization for every mode and heading.
-  Eigen::MatrixXcd strengths = rhs;
-  {
+  const Eigen::MatrixXcd weights = (body_.mode_normals.array().colwise() * body_.areas.array()).cast<Complex>();
+  Eigen::MatrixXcd radiation = Eigen::MatrixXcd::Zero(modes, modes);
+  Eigen::MatrixXcd scattering = Eigen::MatrixXcd::Zero(modes, headings), froude_krylov = scattering,
+                   haskind = scattering;
+  for (const auto& c : classes) {
+    std::vector<Eigen::Index> members;
+    for (Eigen::Index j = 0; j < modes; ++j) {
+      if (body_.mode_signs[j] == c) members.push_back(j);
+    }
+    if (members.empty() && headings == 0) continue;
+    Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(n, n), S = Eigen::MatrixXcd::Zero(n, n);
+    Eigen::MatrixXcd incident_c = Eigen::MatrixXcd::Zero(n, headings), incident_normal_c = incident_c;
+    for (std::size_t e = 0; e < group.size(); ++e) {
+      const double chi = group[e].character(c);
+      D += chi * normal_velocity[e];
+      S += chi * potential[e];
+      incident_c += chi * incident[e];
+      incident_normal_c += chi * incident_normal[e];
+    }
+    const auto m = static_cast<Eigen::Index>(members.size());
+    Eigen::MatrixXcd rhs(n, m + headings);
+    for (Eigen::Index k = 0; k < m; ++k) rhs.col(k) = body_.mode_normals.col(members[k]).cast<Complex>();
+    rhs.rightCols(headings) = -incident_normal_c / order;  // this class's part of −∂φ_I/∂n
+    // Dense complex LU through LAPACK (OpenBLAS): one factorization for every mode and heading.
     std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
     const auto lapack_n = static_cast<lapack_int>(n);
-    if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, lapack_n, lapack_n, normal_velocity.data(), lapack_n, pivots.data()) != 0) {
+    if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, lapack_n, lapack_n, D.data(), lapack_n, pivots.data()) != 0) {
       throw std::runtime_error("the influence matrix is singular");
     }
-    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', lapack_n, static_cast<lapack_int>(strengths.cols()), normal_velocity.data(),
-                   lapack_n, pivots.data(), strengths.data(), lapack_n);
+    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
+                   pivots.data(), rhs.data(), lapack_n);
+    const Eigen::MatrixXcd phi = S * rhs;
+    // ∬ over the whole body = |G| × the stored panels for functions of the same class.
+    for (Eigen::Index k = 0; k < m; ++k) {
+      for (Eigen::Index i : members) {
+        radiation(i, members[k]) = -rho * order * weights.col(i).dot(phi.col(k));
+      }
+    }
+    if (headings == 0) continue;
+    const Complex factor(0.0, omega * rho);
+    for (Eigen::Index i : members) {
+      for (Eigen::Index h = 0; h < headings; ++h) {
+        scattering(i, h) = factor * order * weights.col(i).dot(phi.col(m + h));
+        froude_krylov(i, h) = factor * weights.col(i).dot(incident_c.col(h));
+      }
+    }
+    // Haskind: Green's identity between φ_S and φ_i turns ∬ φ_S ∂φ_i/∂n into −∬ φ_i ∂φ_I/∂n, so
+    // X_i = iωρ ∬ (φ_I ∂φ_i/∂n − φ_i ∂φ_I/∂n) dS needs no diffraction solution.
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const Eigen::VectorXcd radiated = phi.col(k).array() * body_.areas.cast<Complex>().array();
+      for (Eigen::Index h = 0; h < headings; ++h) {
+        haskind(members[k], h) = factor * (weights.col(members[k]).dot(incident_c.col(h)) -
+                                           radiated.cwiseProduct(incident_normal_c.col(h)).sum());
+      }
+    }
   }
-  const Eigen::MatrixXcd phi = potential * strengths;
 
-  // ∬ f (U_i·n) dS by the centroid rule.
-  const Eigen::MatrixXcd weights = (body_.mode_normals.array().colwise() * body_.areas.array()).cast<Complex>();
   FrequencyResult result;
   result.problem = problem;
-  const Eigen::MatrixXcd radiation = -rho * (weights.transpose() * phi.leftCols(modes));
   result.added_mass = radiation.real();
   result.damping = finite ? Eigen::MatrixXd(-omega * radiation.imag()) : Eigen::MatrixXd::Zero(modes, modes);
   if (headings > 0) {
-    const Complex factor(0.0, omega * rho);
-    result.froude_krylov = factor * (weights.transpose() * incident);
-    result.scattering = factor * (weights.transpose() * phi.rightCols(headings));
-    result.excitation = result.froude_krylov + result.scattering;
-    // Haskind: Green's identity between φ_S and φ_i turns ∬ φ_S ∂φ_i/∂n into −∬ φ_i ∂φ_I/∂n, so
-    // X_i = iωρ ∬ (φ_I ∂φ_i/∂n − φ_i ∂φ_I/∂n) dS needs no diffraction solution.
-    const Eigen::MatrixXcd incident_normal_velocity = -rhs.rightCols(headings);
-    const Eigen::MatrixXcd radiation_potentials =
-        phi.leftCols(modes).array().colwise() * body_.areas.cast<Complex>().array();
-    result.haskind =
-        factor * (weights.transpose() * incident - radiation_potentials.transpose() * incident_normal_velocity);
+    result.froude_krylov = froude_krylov;
+    result.scattering = scattering;
+    result.excitation = froude_krylov + scattering;
+    result.haskind = haskind;
   }
   result.assembly_seconds = std::chrono::duration<double>(assembled - started).count();
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - assembled).count();

@@ -38,6 +38,11 @@ meshes::PanelMesh match_components(const meshes::PanelMesh& mesh, const meshes::
 }
 
 ModeSymmetry classify_symmetry(const GeneralizedMode& mode, const meshes::PanelMesh& whole, int axis) {
+  return classify_field([&mode](int component, const Eigen::Vector3d& x) { return mode_shape(mode, component, x); },
+                        whole, axis);
+}
+
+ModeSymmetry classify_field(const DisplacementField& field, const meshes::PanelMesh& whole, int axis) {
   const auto reflect = [axis](Eigen::Vector3d v) {
     v[axis] = -v[axis];
     return v;
@@ -63,9 +68,9 @@ ModeSymmetry classify_symmetry(const GeneralizedMode& mode, const meshes::PanelM
   for (std::size_t i = 0; i < whole.panel_count(); ++i) {
     const int c = whole.panels[i].component;
     const Eigen::Vector3d x = centroids[i];
-    const Eigen::Vector3d mirrored_shape = reflect(mode_shape(mode, c, x));
-    const Eigen::Vector3d shape_at_image = mode_shape(mode, image_of[c], reflect(x));
-    const double tolerance = 1e-9 * (1.0 + x.norm() + mode.point.norm());
+    const Eigen::Vector3d mirrored_shape = reflect(field(c, x));
+    const Eigen::Vector3d shape_at_image = field(image_of[c], reflect(x));
+    const double tolerance = 1e-9 * (1.0 + x.norm()) * (1.0 + mirrored_shape.norm());
     symmetric &= (shape_at_image - mirrored_shape).norm() <= tolerance;
     antisymmetric &= (shape_at_image + mirrored_shape).norm() <= tolerance;
   }

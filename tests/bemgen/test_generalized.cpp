@@ -47,3 +47,52 @@ TEST(Generalized, EqualsTransformedMultiBody) {
 }
 
 }  // namespace
+
+namespace {
+
+// Solving the symmetric and antisymmetric sub-problems of a reduced mesh gives what the whole mesh
+// gives, to round-off (issue #4: 1e-8), for the quarter hemisphere and the half WindWEC.
+void expect_symmetric_solve_equals_whole(const meshes::Substructure& s, const std::vector<bemgen::Mode>& modes,
+                                         int expected_planes) {
+  const auto built = meshes::build_mesh(s);
+  const auto reduced = bemgen::make_body(built.stored, modes);
+  const auto whole = bemgen::make_body(built.whole, modes);
+  ASSERT_EQ(reduced.symmetry.count(), expected_planes);
+  ASSERT_EQ(whole.symmetry.count(), 1);
+  bemgen::Problem p;
+  p.omega = 0.9;
+  p.headings_rad = {0.0, 0.4, 2.0};
+  const auto a = bemgen::Solver(reduced, s.water).solve(p), b = bemgen::Solver(whole, s.water).solve(p);
+  EXPECT_LT((a.added_mass - b.added_mass).norm(), 1e-8 * b.added_mass.norm());
+  EXPECT_LT((a.damping - b.damping).norm(), 1e-8 * b.damping.norm());
+  EXPECT_LT((a.excitation - b.excitation).norm(), 1e-8 * b.excitation.norm());
+  EXPECT_LT((a.haskind - b.haskind).norm(), 1e-8 * b.haskind.norm());
+  for (auto kind : {bemgen::Problem::Kind::Zero, bemgen::Problem::Kind::Infinite}) {
+    bemgen::Problem limit;
+    limit.kind = kind;
+    const auto la = bemgen::Solver(reduced, s.water).solve(limit), lb = bemgen::Solver(whole, s.water).solve(limit);
+    EXPECT_LT((la.added_mass - lb.added_mass).norm(), 1e-8 * lb.added_mass.norm());
+  }
+}
+
+TEST(Symmetry, QuarterHemisphereEqualsWhole) {
+  auto s = meshes::load_substructure(test::source_dir() / "examples/hemisphere/substructure.yaml");
+  s.components[0].panel_size = 0.25;
+  expect_symmetric_solve_equals_whole(s, bemgen::rigid_modes(s.reference_point), 4);
+}
+
+TEST(Symmetry, HalfWindWecWithItsHingeEqualsWhole) {
+  auto s = meshes::load_substructure(test::source_dir() / "examples/windwec/substructure-pitching.yaml");
+  s.water.depth = std::numeric_limits<double>::infinity();
+  s.components[0].panel_size = 8.0;
+  s.components[0].waterline_panel_size = 3.0;
+  s.components[1].panel_size = 2.0;
+  s.components[1].waterline_panel_size = 1.5;
+  auto modes = bemgen::rigid_modes(s.reference_point);
+  for (const auto& m : shapefn::joint_modes(s)) {
+    modes.push_back({m.name, m.kind == shapefn::ModeKind::Translation, m.component, m.point, m.axis});
+  }
+  expect_symmetric_solve_equals_whole(s, modes, 2);
+}
+
+}  // namespace

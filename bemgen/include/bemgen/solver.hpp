@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -34,9 +35,12 @@ struct Mode {
 /// The 6 rigid modes of the whole body about `reference` (surge sway heave roll pitch yaw).
 std::vector<Mode> rigid_modes(const Eigen::Vector3d& reference, int component = -1, const std::string& prefix = "");
 
-/// The body as the solver sees it: the whole mesh (no symmetry), and every mode's normal velocity
-/// U·n at every panel centroid.
+/// The body as the solver sees it: the stored panels (half or quarter when the mesh has symmetry
+/// planes that every mode respects), and every mode's normal velocity U·n at their centroids.
 struct BemBody {
+  meshes::SymmetryPlanes symmetry;  ///< planes the stored panels are reduced by
+  /// Per mode, +1 (symmetric) or −1 (antisymmetric) about the xz- and yz-planes in use.
+  std::vector<std::array<int, 2>> mode_signs;
   std::vector<FlatPanel> panels;
   std::vector<Eigen::Vector3d> centroids, normals;
   Eigen::VectorXd areas;
@@ -44,7 +48,9 @@ struct BemBody {
   Eigen::MatrixXd mode_normals;  ///< panels × modes
   std::vector<Mode> modes;
 };
-BemBody make_body(const meshes::PanelMesh& whole, const std::vector<Mode>& modes);
+/// From a mesh as stored: keeps each symmetry plane that every mode respects (symmetric or
+/// antisymmetric about it) and expands the mesh about the others.
+BemBody make_body(const meshes::PanelMesh& mesh, const std::vector<Mode>& modes);
 
 /// ω = 0 and ω = ∞ are limits (free surface φ_z = 0, resp. φ = 0); otherwise a finite frequency.
 struct Problem {

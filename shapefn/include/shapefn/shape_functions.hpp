@@ -3,6 +3,7 @@
 // and the platform (Embree). Units: m, rad.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,12 @@ meshes::PanelMesh match_components(const meshes::PanelMesh& mesh, const meshes::
 ModesFile evaluate_modes(const meshes::Substructure& substructure, const std::vector<GeneralizedMode>& modes,
                          const meshes::PanelMesh& mesh);
 
-/// How `mode` continues across the plane with normal axis `axis` (1: xz, 0: yz) on the whole mesh.
+/// A displacement field on the panels of a mesh: (component, point) → displacement.
+using DisplacementField = std::function<Eigen::Vector3d(int component, const Eigen::Vector3d& x)>;
+
+/// How a displacement field continues across the plane with normal axis `axis` (1: xz, 0: yz), on
+/// the whole mesh: U(Sx) = ±S U(x) at every panel centroid, with the image's own component.
+ModeSymmetry classify_field(const DisplacementField& field, const meshes::PanelMesh& whole, int axis);
 ModeSymmetry classify_symmetry(const GeneralizedMode& mode, const meshes::PanelMesh& whole, int axis);
 
 /// The whole mesh with the component of `mode` moved by `amplitude` (m or rad) exactly.
