@@ -8,12 +8,15 @@ bash scripts/setup.sh >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-printf '%8s %8s %12s %12s %12s\n' panels stored "s/frequency" assembly solve
-# Platform and float panel sizes for ~500, 1,000, 2,000 and 4,000 panels.
+printf '%8s %8s %9s %12s %12s %12s\n' panels solved symmetry "s/frequency" assembly solve
+# Platform and float panel sizes for ~500, 1,000, 2,000 and 4,000 panels; the whole mesh, then the
+# half mesh with the xz plane.
 for sizes in "4.0 1.2" "2.7 0.85" "1.8 0.6" "1.25 0.42"; do
+ for symmetry in none auto; do
   read -r platform wec <<<"$sizes"
   sed -e "0,/panel_size: 1.5/s//panel_size: $platform/" -e "s/panel_size: 0.6/panel_size: $wec/" \
-      -e "s/depth: 320.0/depth: inf/" examples/windwec/substructure-pitching.yaml >"$work/s.yaml"
+      -e "s/depth: 320.0/depth: inf/" -e "s/symmetry: auto/symmetry: $symmetry/" \
+      examples/windwec/substructure-pitching.yaml >"$work/s.yaml"
   build/bin/meshes build "$work/s.yaml" -o "$work/m.gdf" --json >"$work/mesh.json"
   build/bin/shapefn "$work/s.yaml" --mesh "$work/m.gdf" -o "$work/m.modes" >/dev/null
   cat >"$work/case.yaml" <<YAML
@@ -31,6 +34,7 @@ import json, re, sys
 mesh = json.load(open(sys.argv[1]))
 rows = [tuple(map(float, m)) for m in re.findall(r"assembly ([0-9.]+) s, solve ([0-9.]+) s", open(sys.argv[2]).read())]
 a = sum(r[0] for r in rows) / len(rows); s = sum(r[1] for r in rows) / len(rows)
-print(f"{mesh['panels']:8d} {mesh['stored_panels']:8d} {a + s:12.2f} {a:12.2f} {s:12.2f}")
+print(f"{mesh['panels']:8d} {mesh['stored_panels']:8d} {mesh['symmetry']:>9} {a + s:12.2f} {a:12.2f} {s:12.2f}")
 PY
+ done
 done
