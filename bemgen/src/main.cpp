@@ -14,6 +14,7 @@
 #include "bemgen/wamit.hpp"
 #include "meshes/atomic_file.hpp"
 #include "meshes/build.hpp"
+#include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/json.hpp"
 
@@ -203,13 +204,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    return run(input, overrides, json, quiet);
-  } catch (const meshes::Error& e) {
-    fmt::print(stderr, "bemgen: error: {}\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "bemgen: internal error: {}\n", e.what());
-    return 2;
-  }
+  return meshes::run_guarded("bemgen", [&] { return run(input, overrides, json, quiet); });
 }

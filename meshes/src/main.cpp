@@ -6,6 +6,7 @@
 
 #include "meshes/atomic_file.hpp"
 #include "meshes/build.hpp"
+#include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/mesh_io.hpp"
 
@@ -76,15 +77,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
+  return meshes::run_guarded("meshes", [&] {
     if (*build_cmd) return build(input, output, vtk, json);
     if (*info_cmd) return info(input, json);
     return convert(input, output);
-  } catch (const meshes::Error& e) {
-    fmt::print(stderr, "meshes: error: {}\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "meshes: internal error: {}\n", e.what());
-    return 2;
-  }
+  });
 }

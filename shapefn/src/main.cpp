@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "meshes/atomic_file.hpp"
+#include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/json.hpp"
 #include "meshes/mesh_io.hpp"
@@ -196,13 +197,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    return run(input, mesh, output, vtk, json, displace, check);
-  } catch (const meshes::Error& e) {
-    fmt::print(stderr, "shapefn: error: {}\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "shapefn: internal error: {}\n", e.what());
-    return 2;
-  }
+  return meshes::run_guarded("shapefn", [&] { return run(input, mesh, output, vtk, json, displace, check); });
 }

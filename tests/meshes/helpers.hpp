@@ -2,9 +2,13 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "meshes/config.hpp"
@@ -38,6 +42,25 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+struct Run {
+  int status;
+  std::string out, err;
+};
+
+/// Runs one of the built executables with `arguments` (shell words), capturing its output.
+inline Run run_tool(const std::string& tool, const std::string& arguments) {
+  static int calls = 0;
+  const auto dir = scratch_dir(tool + "-run-" + std::to_string(::getpid()) + "-" + std::to_string(++calls));
+  const std::string command = std::string(BIN_DIR) + "/" + tool + " " + arguments + " >" + (dir / "out").string() +
+                              " 2>" + (dir / "err").string();
+  const int status = std::system(command.c_str());
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
 }
 
 }  // namespace test

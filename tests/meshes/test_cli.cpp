@@ -12,23 +12,9 @@
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out, err;
-};
+using test::Run;
 
-Run run(const std::string& arguments) {
-  static int calls = 0;
-  const auto dir = test::scratch_dir(fmt::format("cli-run-{}-{}", ::getpid(), ++calls));
-  const std::string command =
-      std::string(BIN_DIR) + "/meshes " + arguments + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
-  const int status = std::system(command.c_str());
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
-}
+Run run(const std::string& arguments) { return test::run_tool("meshes", arguments); }
 
 TEST(Cli, BuildsWindWecWithJsonSummary) {
   const auto dir = test::scratch_dir("cli-build");

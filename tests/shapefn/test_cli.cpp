@@ -9,23 +9,9 @@
 
 namespace {
 
-struct Run {
-  int status;
-  std::string out, err;
-};
+using test::Run;
 
-Run run(const std::string& tool, const std::string& arguments) {
-  static int calls = 0;
-  const auto dir = test::scratch_dir(fmt::format("shapefn-cli-{}-{}", ::getpid(), ++calls));
-  const std::string command =
-      fmt::format("{}/{} {} >{} 2>{}", BIN_DIR, tool, arguments, (dir / "out").string(), (dir / "err").string());
-  const int status = std::system(command.c_str());
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  return {WEXITSTATUS(status), slurp(dir / "out"), slurp(dir / "err")};
-}
+Run run(const std::string& tool, const std::string& arguments) { return test::run_tool(tool, arguments); }
 
 class ShapefnCli : public ::testing::Test {
  protected:
