@@ -107,11 +107,7 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
   }
 
   c.omegas = parse_frequencies(root.child("frequencies"));
-  c.include_limits = root.has("include_limits") ? root.child("include_limits").as_string() == "true" : true;
-  if (root.has("include_limits")) {
-    const auto v = root.child("include_limits").as_string();
-    if (v != "true" && v != "false") root.child("include_limits").fail("expected true or false");
-  }
+  c.include_limits = root.boolean_or("include_limits", true);
   c.headings_deg = root.has("headings_deg") ? root.child("headings_deg").as_numbers() : std::vector<double>{0.0};
   for (double h : c.headings_deg) {
     if (std::abs(h) > 360.0) root.child("headings_deg").fail(fmt::format("heading {} deg is outside ±360", h));

@@ -184,6 +184,15 @@ std::string ConfigNode::string_or(const std::string& key, const std::string& fal
   return has(key) ? string(key) : fallback;
 }
 
+bool ConfigNode::boolean_or(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const auto node = child(key);
+  const auto text = node.as_string();
+  if (text == "true") return true;
+  if (text == "false") return false;
+  node.fail(fmt::format("expected true or false, got '{}'", text));
+}
+
 Eigen::Vector3d ConfigNode::vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const {
   return has(key) ? vector3(key) : fallback;
 }

@@ -51,6 +51,8 @@ class ConfigNode {
   double positive(const std::string& key) const;
   std::string string(const std::string& key) const { return child(key).as_string(); }
   std::string string_or(const std::string& key, const std::string& fallback) const;
+  /// `true` or `false`.
+  bool boolean_or(const std::string& key, bool fallback) const;
   Eigen::Vector3d vector3(const std::string& key) const { return child(key).as_vector3(); }
   Eigen::Vector3d vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const;
   /// A path given relative to the directory of this file.
