@@ -88,6 +88,15 @@ Eigen::Vector2d integrate(const F& f, double a, double b, double tolerance, int 
 // Beyond this ρ the far-field series is used.
 constexpr double kFarField = 40.0;
 
+// The integrand of F and F₁ in s, θ = π/2 − (π/2) s²: (π s Re w, π s cos θ Im w),
+// w = e^{z} (E₁(z) + iπ), z = −Y + iX cos θ.
+Eigen::Vector2d theta_integrand(double X, double Y, double s) {
+  const double c = std::sin(0.5 * kPi * s * s);  // cos θ
+  const Complex z(-Y, X * c);
+  const Complex w = exp_e1(z) + Complex(0.0, kPi) * std::exp(z);
+  return kPi * s * Eigen::Vector2d(w.real(), c * w.imag());
+}
+
 }  // namespace
 
 // Far from the origin: F = −π e^{−Y} Y₀(X) − Σ n! Pₙ(Y/ρ)/ρ^{n+1} (asymptotic), and F₁ from its X-derivative.
@@ -165,12 +174,7 @@ WaveIntegrals wave_integrals(double X, double Y) {
   // around s₀ = √(2Y/(πX)), where the 1/z-like peak sits, each with enough points for the
   // oscillation e^{iX cos θ}.
   static const GaussRule rule(12);
-  const auto integrand = [X, Y](double s) -> Eigen::Vector2d {
-    const double c = std::sin(0.5 * kPi * s * s);
-    const Complex z(-Y, X * c);
-    const Complex w = exp_e1(z) + Complex(0.0, kPi) * std::exp(z);
-    return kPi * s * Eigen::Vector2d(w.real(), c * w.imag());
-  };
+  const auto integrand = [X, Y](double s) { return theta_integrand(X, Y, s); };
   // Graded breaks towards s₀, then every interval split so that it spans at most 4 rad of phase.
   double graded[24];
   int count = 0;
@@ -198,12 +202,7 @@ WaveIntegrals wave_integrals(double X, double Y) {
 WaveIntegrals wave_integrals_by_quadrature(double X, double Y) {
   // θ = π/2 − (π/2) s²: the logarithmic singularity (Y = 0) and the narrow peak of width ~Y/X at
   // θ = π/2 become smooth in s; dθ = π s ds.
-  const auto integrand = [X, Y](double s) -> Eigen::Vector2d {
-    const double c = std::sin(0.5 * kPi * s * s);  // cos θ
-    const Complex z(-Y, X * c);
-    const Complex w = exp_e1(z) + Complex(0.0, kPi) * std::exp(z);
-    return kPi * s * Eigen::Vector2d(w.real(), c * w.imag());
-  };
+  const auto integrand = [X, Y](double s) { return theta_integrand(X, Y, s); };
   const Eigen::Vector2d sums = (2.0 / kPi) * integrate(integrand, 0.0, 1.0, 1e-11);
   return {sums.x(), sums.y()};
 }

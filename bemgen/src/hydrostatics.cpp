@@ -40,8 +40,8 @@ Eigen::Matrix<double, 6, 6> rigid_hydrostatics(const meshes::Hydrostatics& h, co
 }
 
 Eigen::MatrixXd database_hydrostatics(const BemBody& body, const meshes::PanelMesh& whole,
-                                      const meshes::Substructure& s) {
-  Eigen::MatrixXd c = newman_hydrostatics(body, s.water.density, s.water.gravity);
+                                      const meshes::Substructure& s, const Eigen::MatrixXd& newman) {
+  Eigen::MatrixXd c = newman;
   // Blocks of 6 rigid modes of one body (the whole substructure or one component), as rigid_modes makes them.
   const auto n = static_cast<int>(body.modes.size());
   std::vector<int> body_of(n, -2);

@@ -155,8 +155,8 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
                  elapsed / double(k + 1) * double(problems.size() - k - 1));
     }
   }
-  db.stiffness = database_hydrostatics(full, whole, c.substructure);
   const Eigen::MatrixXd newman = newman_hydrostatics(full, db.density, db.gravity);
+  db.stiffness = database_hydrostatics(full, whole, c.substructure, newman);
   const Eigen::VectorXd f0 = static_buoyancy(full, db.density, db.gravity);
   const auto mesh_summary = meshes::summarize(c.mesh, c.substructure.reference_point);
 

@@ -24,8 +24,9 @@ Eigen::Matrix<double, 6, 6> rigid_hydrostatics(const meshes::Hydrostatics& h, co
 /// The database's C: the classic matrix on the rigid blocks of every body (modes whose component is
 /// "all", or the 6 rigid modes of one component), Newman's formula wherever a generalized mode is
 /// involved (WAMIT's convention for generalized modes), zero between distinct bodies.
+/// `newman` is newman_hydrostatics(body, ...), computed once by the caller.
 Eigen::MatrixXd database_hydrostatics(const BemBody& body, const meshes::PanelMesh& whole,
-                                      const meshes::Substructure& substructure);
+                                      const meshes::Substructure& substructure, const Eigen::MatrixXd& newman);
 Eigen::VectorXd static_buoyancy(const BemBody& body, double density, double gravity);
 
 }  // namespace bemgen
