@@ -109,6 +109,13 @@ void ConfigNode::allow_only(std::initializer_list<const char*> allowed) const {
 
 bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
 
+std::vector<std::string> ConfigNode::keys() const {
+  if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+  return keys;
+}
+
 ConfigNode ConfigNode::child(const std::string& key) const {
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
   const YAML::Node value = node_[key];

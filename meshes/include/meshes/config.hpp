@@ -34,6 +34,8 @@ class ConfigNode {
   /// Fails unless every key of this map is in `allowed`.
   void allow_only(std::initializer_list<const char*> allowed) const;
   bool has(const std::string& key) const;
+  /// The keys of this map, in file order (for maps keyed by user names, e.g. DOF names).
+  std::vector<std::string> keys() const;
   /// The child `key`, which must exist.
   ConfigNode child(const std::string& key) const;
   std::optional<ConfigNode> optional_child(const std::string& key) const;

@@ -1,0 +1,118 @@
+// The tdsim model file (YAML, README "tdsim"): typed and validated on load — unknown keys are
+// errors, paths are relative to the file, every error names file, line and key. Nothing here knows
+// the DOF list yet; names are resolved when the system is built (system.hpp). SI units, angles in
+// rad except keys ending in _deg.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meshes/substructure.hpp"
+
+namespace tdsim {
+
+/// A rigid body fixed to the platform (tower, RNA, … until the turbine lands).
+struct Attachment {
+  std::string name;
+  meshes::MassProperties mass;  ///< inertia about its own cog, global axes at rest
+};
+
+/// An entry of a matrix given by DOF names: `{surge: 1e5, surge-pitch: -2.8e6}` (the pair is
+/// symmetric: both (i, j) and (j, i) get the value).
+struct NamedEntry {
+  std::string row, column;
+  double value = 0.0;
+  std::string where;  ///< file:line: key, for the message when a name is unknown
+};
+/// Either named entries or a full matrix in DOF order.
+struct NamedMatrix {
+  std::vector<NamedEntry> entries;
+  std::optional<Eigen::MatrixXd> full;
+  std::string where;
+};
+struct NamedVector {
+  std::vector<NamedEntry> entries;  ///< column unused
+};
+
+struct DragMember {
+  Eigen::Vector3d top, bottom;  ///< m, at rest, on the platform
+  double diameter = 0.0;        ///< m
+  double cd = 0.0;
+  int strips = 20;
+};
+
+struct Hydro {
+  std::filesystem::path database;  ///< WAMIT prefix
+  enum class Approach { Generalized, Multibody } approach = Approach::Generalized;
+  enum class Radiation { StateSpace, Convolution, Constant } radiation = Radiation::StateSpace;
+  bool coupling = true;                 ///< false: drop the rigid ↔ generalized hydrodynamic terms
+  double constant_omega = 0.0;          ///< rad/s, for radiation: constant (A, B at this frequency)
+  double memory_duration = 60.0;        ///< s, cut-off of K(t)
+  double state_space_tolerance = 0.02;  ///< relative RMS error of the fitted K(t)
+  NamedMatrix additional_damping, additional_stiffness;
+  std::vector<DragMember> drag_members;
+  std::optional<double> displaced_volume;  ///< m³ (databases without a sidecar)
+  std::optional<Eigen::Vector3d> cob;      ///< m
+  std::string where;
+};
+
+struct Pto {
+  std::string dof;
+  double damping = 0.0;            ///< N s/m or N m s/rad
+  double stiffness = 0.0;          ///< N/m or N m/rad
+  double quadratic_damping = 0.0;  ///< N s²/m² or N m s²/rad²
+  double coulomb = 0.0;            ///< friction force (N or N m)
+  double coulomb_velocity = 0.01;  ///< smoothing velocity of the friction, m/s or rad/s
+  double force_limit = std::numeric_limits<double>::infinity();
+  std::string where;
+};
+
+struct Mooring {
+  bool present = false;
+  NamedMatrix stiffness;
+  NamedVector force;  ///< at zero offset
+};
+
+struct Waves {
+  enum class Type { Still, Regular, Jonswap, PiersonMoskowitz, Elevation } type = Type::Still;
+  double height = 0.0, period = 0.0;  ///< regular: crest-to-trough height (m), period (s)
+  double hs = 0.0, tp = 0.0, gamma = 3.3;
+  double heading_deg = 0.0;
+  unsigned seed = 1;
+  double omega_min = 0.0, omega_max = 0.0;  ///< spectrum band, rad/s (0: 0.5 and 5 times ω_p)
+  std::filesystem::path file;               ///< elevation: two columns, time (s) and η (m)
+};
+
+struct Simulation {
+  double duration = 0.0, dt = 0.0;
+  std::string integrator = "rk4";
+  double ramp = 0.0, discard = 0.0;
+};
+
+struct Output {
+  std::filesystem::path file;
+  double dt = 0.0;  ///< 0: every step
+  bool velocities = false, accelerations = false;
+};
+
+struct ModelConfig {
+  std::string name;
+  std::filesystem::path file;
+  meshes::Substructure substructure;
+  std::vector<Attachment> attachments;
+  Hydro hydro;
+  std::vector<Pto> ptos;
+  Mooring mooring;
+  Waves waves;
+  Simulation simulation;
+  NamedVector initial;  ///< DOF offsets at t = 0 (m, rad)
+  Output output;
+};
+
+ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace tdsim

@@ -1,0 +1,66 @@
+// A time-domain run and its outputs (DESIGN §5): channels declared once (name, unit, description,
+// how to compute it) and every header derived from that list; OpenFAST's text .out layout; statistics
+// after the transient is discarded. Units: SI, angles in deg and angular rates in deg/s in channels.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tdsim/system.hpp"
+
+namespace tdsim {
+
+struct Sample {
+  const System& system;
+  const State& state;
+  const Eigen::VectorXd& acceleration;
+  const Eigen::VectorXd& pto_force;
+};
+
+struct Channel {
+  std::string name, unit, description;
+  std::function<double(const Sample&)> value;
+};
+
+/// Time, Wave1Elev, the platform DOFs (and their rates/accelerations when asked), then per WEC
+/// WECkQ WECkQDot WECkQDDot WECkZDisp WECkPwr (WECkQ1… when a WEC has several DOFs).
+std::vector<Channel> output_channels(const System& system);
+
+struct Statistics {
+  double mean = 0, std = 0, min = 0, max = 0;
+};
+
+struct RunResult {
+  std::vector<Channel> channels;
+  std::vector<std::vector<double>> rows;  ///< one per output time
+  std::vector<Statistics> statistics;     ///< per channel, over t ≥ discard
+  std::vector<Eigen::VectorXd> dofs;      ///< q per output time, when RunOptions::keep_dofs
+  long steps = 0;
+  double wall_seconds = 0.0;
+  State final_state;
+};
+
+struct RunOptions {
+  double duration = 0.0;   ///< s
+  double dt = 0.0;         ///< s
+  double output_dt = 0.0;  ///< s (0: every step)
+  double discard = 0.0;    ///< s
+  std::string integrator = "rk4";
+  std::string where;       ///< the config key the step came from, for messages
+  bool progress = false;   ///< a bar on a terminal, else a line every 10 %
+  bool keep_dofs = false;  ///< also keep q at every output time (RunResult::dofs)
+};
+RunOptions run_options(const System& system);
+
+/// Integrates from `initial`; a time step the integrator cannot hold is an InputError with a suggestion.
+RunResult simulate(const System& system, State initial, const RunOptions& options);
+
+/// OpenFAST-style text output: header lines, channel names, units in parentheses, tab-separated rows.
+void write_out(std::ostream& out, const System& system, const RunResult& result);
+/// The statistics as YAML (channel: {unit, mean, std, min, max}).
+void write_statistics(std::ostream& out, const System& system, const RunResult& result, double discard);
+
+}  // namespace tdsim

@@ -1,0 +1,68 @@
+// The structure: one tree of rigid bodies (DESIGN §4.3, paper eq. 17) — the platform as a free-floating
+// base with large rotations, every WEC on its joint (hinge, slider, ball, free; shapefn's modes), and
+// the attachments fixed to the platform. Coordinates are shapefn's (`moved_point`): q = [translation of
+// the platform reference point (m), its rotation vector (rad), the joint coordinates (m, rad)], so at
+// q = 0 the mass matrix is shapefn's M_sub (plus the attachments) and the linearised gravity is its K_g.
+// Newton–Euler for every body projected on the DOFs through its velocity Jacobian J_b(q):
+//   M(q) q̈ = Q − Σ_b J_bᵀ [m_b J̇_b,v q̇ ; I_b J̇_b,ω q̇ + ω_b × I_b ω_b] + Q_gravity,  M = Σ J_bᵀ diag(m, I) J_b,
+// which holds the gyroscopic and centripetal terms. SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "meshes/substructure.hpp"
+#include "shapefn/kinematics.hpp"
+#include "tdsim/model_config.hpp"
+
+namespace tdsim {
+
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< rows: velocity of a point (3), angular velocity (3)
+
+class Structure {
+ public:
+  Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments);
+
+  int dof_count() const { return n_; }
+  const std::vector<shapefn::GeneralizedMode>& modes() const { return modes_; }
+  const meshes::Substructure& substructure() const { return substructure_; }
+
+  /// Position of the point x (at rest) of `component` at q, and its 6×n Jacobian.
+  Eigen::Vector3d position(int component, const Eigen::VectorXd& q, const Eigen::Vector3d& x) const;
+  Jacobian jacobian(int component, const Eigen::VectorXd& q, const Eigen::Vector3d& x) const;
+
+  /// M(q), and the generalized force of gravity and of the velocity-dependent inertia terms.
+  void dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& velocity, Eigen::MatrixXd& mass,
+                Eigen::VectorXd& force) const;
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q) const;
+  /// Gravity's generalized force and its linearisation −∂Q/∂q at q (N, N m; N/m, N m/rad).
+  Eigen::VectorXd gravity_force(const Eigen::VectorXd& q) const;
+  Eigen::MatrixXd gravity_stiffness(const Eigen::VectorXd& q) const;
+  double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& velocity) const;
+  double potential_energy(const Eigen::VectorXd& q) const;  ///< of gravity, J
+  double total_mass() const;
+
+ private:
+  struct JointMotion {
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero(), rotation = Eigen::Vector3d::Zero();
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  };
+  JointMotion joint_motion(int component, const Eigen::VectorXd& q) const;
+  Eigen::Matrix3d rotation(int component, const Eigen::VectorXd& q) const;
+  struct Body {
+    std::string name;
+    int component;  ///< the component whose motion it follows (0: platform)
+    meshes::MassProperties mass;
+  };
+  meshes::Substructure substructure_;
+  std::vector<shapefn::GeneralizedMode> modes_;
+  std::vector<Body> bodies_;
+  int n_ = 0;
+};
+
+/// Rotation matrix of a rotation vector, and the left Jacobian J_l (ω = J_l(φ) φ̇ in world axes).
+Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector);
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
+
+}  // namespace tdsim

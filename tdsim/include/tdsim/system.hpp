@@ -1,0 +1,107 @@
+// The coupled system (DESIGN §4.3, paper eqs. 5-23): the structure's rigid-body tree plus one force
+// model per physical component — wave excitation, hydrostatics, radiation memory, additional linear
+// terms and linear mooring, PTOs, Morison drag — all behind one small interface. The System is the
+// immutable model; a State is what a run changes (many states per system are fine).
+//   (M(q) + A_h) q̈ = Q_structure(q, q̇) + Σ_components F(t, q, q̇, x),   ẋ = f_components(t, q, q̇, x)
+// with A_h = A(∞) (or A(ω_c) for constant radiation) on the platform + generalized block. SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tdsim/hydro_database.hpp"
+#include "tdsim/model_config.hpp"
+#include "tdsim/radiation.hpp"
+#include "tdsim/structure.hpp"
+#include "tdsim/waves.hpp"
+
+namespace tdsim {
+
+struct State {
+  double t = 0.0;
+  Eigen::VectorXd q, v;                             ///< DOFs (m, rad) and their rates
+  Eigen::VectorXd x;                                ///< continuous states of the force models (radiation state-space)
+  std::optional<ConvolutionRadiation> convolution;  ///< the q̇ history, for convolution radiation
+};
+
+/// The linear model about q = 0 at one frequency: (−ω² M + iω B + C) q̂ = X a.
+struct LinearModel {
+  Eigen::MatrixXd mass, damping, stiffness;
+  Eigen::VectorXcd excitation;  ///< per unit wave amplitude at the wave heading
+};
+
+class System;
+
+/// One physical component's generalized force.
+class ForceModel {
+ public:
+  virtual ~ForceModel() = default;
+  virtual std::string name() const = 0;
+  virtual int state_count() const { return 0; }
+  /// Adds its generalized force to `force`; writes the rates of its own states (`states`, `rates`).
+  virtual void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>& states, Eigen::VectorXd& force,
+                         Eigen::Ref<Eigen::VectorXd> rates) const = 0;
+  /// Adds its linearisation about q = 0 at ω (rad/s).
+  virtual void add_linear(double omega, LinearModel& model) const {
+    (void)omega;
+    (void)model;
+  }
+};
+
+class System {
+ public:
+  explicit System(const ModelConfig& config);
+  ~System();
+  System(const System&) = delete;
+  System& operator=(const System&) = delete;
+
+  const ModelConfig& config() const { return config_; }
+  const Structure& structure() const { return structure_; }
+  const HydroDatabase& database() const { return database_; }
+  const WaveField& waves() const { return *waves_; }
+  int dof_count() const { return structure_.dof_count(); }
+  const std::vector<std::string>& dof_names() const { return dof_names_; }
+  /// Index of a DOF by name; an unknown one is an InputError at `where`.
+  int dof_index(const std::string& name, const std::string& where) const;
+  bool dof_is_rotation(int dof) const;
+  int state_count() const { return state_count_; }
+  double wave_elevation(double t) const { return elevation_.at(t); }
+
+  State initial_state() const;
+  /// q̈ and ẋ at s.
+  void rates(const State& s, Eigen::VectorXd& acceleration, Eigen::VectorXd& state_rates) const;
+  /// After every accepted step (the convolution history).
+  void commit(State& s) const;
+  /// The PTO force on every DOF (N, N m) at s; its power per DOF is −F q̇.
+  Eigen::VectorXd pto_force(const State& s) const;
+  LinearModel linearize(double omega) const;
+  /// The highest rate the integrator must resolve (rad/s): the stiffest linear mode and the fastest
+  /// radiation pole.
+  double fastest_rate() const;
+  const StateSpaceRadiation* state_space() const { return state_space_.get(); }
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  ModelConfig config_;
+  Structure structure_;
+  HydroDatabase database_;
+  std::vector<std::string> dof_names_;
+  std::unique_ptr<WaveField> waves_;
+  WaveField::Series elevation_;
+  Eigen::MatrixXd hydro_mass_;  ///< A∞ (or A(ω_c)) on the DOFs
+  std::unique_ptr<StateSpaceRadiation> state_space_;
+  std::optional<RetardationFunctions> retardation_;
+  std::vector<std::unique_ptr<ForceModel>> models_;
+  std::vector<int> state_offsets_;
+  int state_count_ = 0;
+  const ForceModel* pto_ = nullptr;
+  std::vector<std::string> notes_;  ///< what the set-up chose (A∞ extrapolated, fit orders, …)
+};
+
+/// A matrix given by DOF names (or in full) on the system's DOFs.
+Eigen::MatrixXd resolve_matrix(const System& system, const NamedMatrix& m);
+
+}  // namespace tdsim

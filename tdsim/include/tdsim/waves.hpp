@@ -1,0 +1,60 @@
+// Incident waves (DESIGN §4.3): linear, long-crested, one heading; regular, JONSWAP, Pierson-Moskowitz
+// (random phases from a seed) or a given elevation record at the origin. Every wave is a set of
+// complex amplitudes a_k on a frequency grid ω_k = k Δω, η(0, t) = Re Σ a_k e^{iω_k t} — the grid
+// period 2π/Δω is at least the run, so an irregular sea does not repeat within it. Any linear
+// response with transfer function H(ω) per unit amplitude (the exciting force X(ω, β), the elevation
+// or the undisturbed velocity at a point) is Re Σ a_k H(ω_k) e^{iω_k t}, sampled once by an inverse
+// FFT and interpolated (cubic) in time. The start ramp multiplies every response. Units: m, s, rad/s.
+#pragma once
+
+#include <Eigen/Core>
+#include <complex>
+#include <functional>
+#include <vector>
+
+#include "tdsim/model_config.hpp"
+
+namespace tdsim {
+
+/// Wavenumber of ω in water of depth h (+inf: deep water), from ω² = g k tanh(k h).
+double wavenumber(double omega, double depth, double gravity);
+
+struct WaveSpectrumPoint {
+  double omega, density;  ///< rad/s; m² s/rad (one-sided, ∫ S dω = Hs²/16)
+};
+/// JONSWAP (γ ≥ 1; γ = 1 is Pierson-Moskowitz) in the IEC 61400-3 form, normalised numerically so
+/// that its integral over [ω_min, ω_max] is Hs²/16.
+double jonswap_density(double omega, double hs, double tp, double gamma);
+
+class WaveField {
+ public:
+  /// Builds the amplitudes for a run of `duration` s with a start ramp of `ramp` s (1 − cos shape).
+  WaveField(const Waves& waves, double duration, double ramp, double depth, double gravity);
+
+  bool still() const { return amplitudes_.empty(); }
+  double heading_rad() const { return heading_; }
+  double delta_omega() const { return delta_omega_; }
+  const std::vector<std::complex<double>>& amplitudes() const { return amplitudes_; }  ///< at ω_k = k Δω
+  double ramp(double t) const;
+
+  /// A sampled response: Re Σ a_k H(ω_k) e^{iω_k t} × ramp(t), on [0, duration].
+  struct Series {
+    double at(double t) const;  ///< cubic (Catmull-Rom) interpolation, periodic, times the ramp
+    double step = 0.0, ramp = 0.0;
+    std::vector<double> values;
+  };
+  /// Samples `count` responses at once; `transfer(omega, out)` fills H_r(ω) for r < count.
+  std::vector<Series> sample(int count,
+                             const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const;
+
+  /// Undisturbed horizontal and vertical particle velocity per unit amplitude at (x, y, z ≤ 0).
+  Eigen::Vector3cd velocity_transfer(double omega, const Eigen::Vector3d& point) const;
+  std::complex<double> elevation_transfer(double omega, double x, double y) const;
+
+ private:
+  double duration_, depth_, gravity_, heading_, ramp_;
+  double delta_omega_ = 0.0, sample_step_ = 0.0;
+  std::vector<std::complex<double>> amplitudes_;
+};
+
+}  // namespace tdsim

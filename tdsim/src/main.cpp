@@ -1,0 +1,240 @@
+// tdsim: the time-domain simulator's CLI (README "tdsim"). Subcommands run, static, decay, eig, rao;
+// each takes --set key=value and --json. Errors are one sentence and exit code 1.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "meshes/atomic_file.hpp"
+#include "meshes/cli.hpp"
+#include "meshes/error.hpp"
+#include "meshes/json.hpp"
+#include "tdsim/analysis.hpp"
+#include "tdsim/model_config.hpp"
+#include "tdsim/simulation.hpp"
+#include "tdsim/system.hpp"
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+struct Common {
+  std::string model;
+  std::vector<std::string> overrides;
+  bool json = false, quiet = false;
+};
+
+std::filesystem::path statistics_path(const std::filesystem::path& out) {
+  auto p = out;
+  return p.replace_extension(".summary.yaml");
+}
+
+/// Value of DOF `dof` in user units: m, or deg for angles.
+double user_units(const tdsim::System& system, int dof, double value) {
+  return system.dof_is_rotation(dof) ? value * 180.0 / pi : value;
+}
+const char* unit_of(const tdsim::System& system, int dof) { return system.dof_is_rotation(dof) ? "deg" : "m"; }
+
+void print_notes(const tdsim::System& system, bool quiet) {
+  if (quiet) return;
+  for (const auto& note : system.notes()) fmt::print(stderr, "tdsim: {}\n", note);
+}
+
+int run(const Common& c) {
+  const auto config = tdsim::load_model_config(c.model, c.overrides);
+  const tdsim::System system(config);
+  print_notes(system, c.quiet);
+  auto options = tdsim::run_options(system);
+  options.progress = !c.quiet;
+  const auto result = tdsim::simulate(system, system.initial_state(), options);
+  meshes::AtomicOutputs outputs;
+  outputs.write(config.output.file, [&](std::ostream& o) { tdsim::write_out(o, system, result); });
+  outputs.write(statistics_path(config.output.file),
+                [&](std::ostream& o) { tdsim::write_statistics(o, system, result, options.discard); });
+  outputs.commit();
+  const double speed = result.steps / result.wall_seconds;
+  if (c.json) {
+    meshes::JsonWriter j;
+    j.begin_object().field("name", config.name).field("output", config.output.file.string());
+    j.field("steps", static_cast<int>(result.steps)).field("wall_seconds", result.wall_seconds);
+    j.field("steps_per_second", speed).field("real_time_factor", options.duration / result.wall_seconds);
+    j.key("statistics").begin_object();
+    for (std::size_t k = 0; k < result.channels.size(); ++k) {
+      const auto& s = result.statistics[k];
+      j.key(result.channels[k].name).begin_object().field("unit", result.channels[k].unit).field("mean", s.mean);
+      j.field("std", s.std).field("min", s.min).field("max", s.max).end_object();
+    }
+    j.end_object().end_object();
+    fmt::print("{}\n", j.str());
+  } else if (!c.quiet) {
+    fmt::print("{}: {} steps in {:.2f} s ({:.0f} steps/s, {:.0f}× real time) -> {}\n", config.name, result.steps,
+               result.wall_seconds, speed, options.duration / result.wall_seconds, config.output.file.string());
+  }
+  return 0;
+}
+
+tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
+  config.waves = tdsim::Waves{};
+  return config;
+}
+
+int run_static(const Common& c) {
+  const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+  print_notes(system, c.quiet);
+  const auto r = tdsim::static_equilibrium(system);
+  if (c.json) {
+    meshes::JsonWriter j;
+    j.begin_object().field("iterations", r.iterations).field("residual", r.residual).key("offsets").begin_object();
+    for (int k = 0; k < system.dof_count(); ++k) j.field(system.dof_names()[k], user_units(system, k, r.offsets[k]));
+    j.end_object().field("angle_unit", "deg").end_object();
+    fmt::print("{}\n", j.str());
+    return 0;
+  }
+  fmt::print("static equilibrium after {} Newton steps (largest force left {:.2g}):\n", r.iterations, r.residual);
+  for (int k = 0; k < system.dof_count(); ++k) {
+    fmt::print("  {:>10} {:14.6g} {}\n", system.dof_names()[k], user_units(system, k, r.offsets[k]),
+               unit_of(system, k));
+  }
+  return 0;
+}
+
+int run_decay(const Common& c, const std::string& dof, double offset, double duration, bool all) {
+  auto config = still_water(tdsim::load_model_config(c.model, c.overrides));
+  if (duration > 0.0) config.simulation.duration = duration;
+  config.simulation.discard = 0.0;
+  config.initial.entries.clear();
+  const tdsim::System probe(config);
+  print_notes(probe, c.quiet);
+  std::vector<int> dofs;
+  if (all) {
+    for (int k = 0; k < probe.dof_count(); ++k) dofs.push_back(k);
+  } else {
+    if (dof.empty()) throw meshes::InputError("decay needs --dof <name> or --all");
+    dofs.push_back(probe.dof_index(dof, "--dof"));
+  }
+  meshes::JsonWriter j;
+  j.begin_object();
+  for (int k : dofs) {
+    const double given = std::isnan(offset) ? 1.0 : offset;  // m or deg
+    const double value = probe.dof_is_rotation(k) ? given * pi / 180.0 : given;
+    auto state = probe.initial_state();
+    state.q[k] = value;
+    auto options = tdsim::run_options(probe);
+    options.output_dt = 0.0;
+    options.keep_dofs = true;
+    options.progress = !c.quiet && !all;
+    const auto result = tdsim::simulate(probe, state, options);
+    std::vector<double> time, signal;
+    for (std::size_t i = 0; i < result.rows.size(); ++i) {
+      time.push_back(result.rows[i][0]);
+      signal.push_back(result.dofs[i][k]);
+    }
+    const auto r = tdsim::analyse_decay(time, signal);
+    const auto& name = probe.dof_names()[static_cast<std::size_t>(k)];
+    if (c.json) {
+      j.key(name).begin_object().field("offset", given).field("unit", unit_of(probe, k)).field("period", r.period);
+      j.field("damping_ratio", r.damping_ratio).field("cycles", r.cycles);
+      j.end_object();
+    } else {
+      fmt::print("{:>10}: offset {} {}, natural period {:.4g} s, damping ratio {:.4g} over {} cycles\n", name, given,
+                 unit_of(probe, k), r.period, r.damping_ratio, r.cycles);
+    }
+  }
+  j.end_object();
+  if (c.json) fmt::print("{}\n", j.str());
+  return 0;
+}
+
+int run_eig(const Common& c) {
+  const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+  print_notes(system, c.quiet);
+  const auto modes = tdsim::eigen_analysis(system);
+  meshes::JsonWriter j;
+  j.begin_object().key("modes").begin_array();
+  for (const auto& m : modes) {
+    const auto& name = system.dof_names()[static_cast<std::size_t>(m.dominant)];
+    if (c.json) {
+      j.begin_object().field("period", m.period).field("omega", m.omega).field("dominant", name);
+      j.field("shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())).end_object();
+    } else {
+      std::vector<std::string> shape;
+      for (int k = 0; k < m.shape.size(); ++k) shape.push_back(fmt::format("{:.3g}", m.shape[k]));
+      fmt::print("{:>10}: T = {:9.4f} s  ω = {:.5f} rad/s  shape [{}]\n", name, m.period, m.omega,
+                 fmt::join(shape, ", "));
+    }
+  }
+  j.end_array().field("dofs", fmt::format("{}", fmt::join(system.dof_names(), " "))).end_object();
+  if (c.json) fmt::print("{}\n", j.str());
+  return 0;
+}
+
+int run_rao(const Common& c, const std::vector<double>& periods) {
+  const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+  print_notes(system, c.quiet);
+  meshes::JsonWriter j;
+  j.begin_object().field("per", "m of wave amplitude").field("angle_unit", "deg").key("rao").begin_array();
+  if (!c.json) fmt::print("per metre of wave amplitude; amplitude (m or deg) and phase (deg) relative to Wave1Elev\n");
+  for (double period : periods) {
+    if (!(period > 0.0)) throw meshes::InputError(fmt::format("--periods: expected periods > 0 s, got {}", period));
+    const double omega = 2.0 * pi / period;
+    const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega);
+    j.begin_object().field("period", period).field("omega", omega);
+    std::string line = fmt::format("T = {:7.3f} s:", period);
+    for (int k = 0; k < system.dof_count(); ++k) {
+      const double amplitude = user_units(system, k, std::abs(r[k])), phase = std::arg(r[k]) * 180.0 / pi;
+      j.key(system.dof_names()[k]).begin_object().field("amplitude", amplitude).field("phase_deg", phase).end_object();
+      line += fmt::format("  {} {:.4g} ({:.1f}°)", system.dof_names()[k], amplitude, phase);
+    }
+    j.end_object();
+    if (!c.json) fmt::print("{}\n", line);
+  }
+  j.end_array().end_object();
+  if (c.json) fmt::print("{}\n", j.str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tdsim: time-domain simulation of a floating wind turbine with wave energy converters"};
+  app.require_subcommand(1);
+  Common common;
+  const auto add_common = [&](CLI::App* sub) {
+    sub->add_option("model", common.model, "model YAML file")->required();
+    sub->add_option("--set", common.overrides, "override a model key: key=value (YAML value)");
+    sub->add_flag("--json", common.json, "print a JSON summary");
+    sub->add_flag("--quiet", common.quiet, "no progress or notes");
+  };
+  auto* run_cmd = app.add_subcommand("run", "time series and statistics");
+  add_common(run_cmd);
+  auto* static_cmd = app.add_subcommand("static", "static equilibrium offsets of every DOF");
+  add_common(static_cmd);
+  auto* decay_cmd = app.add_subcommand("decay", "free decay: natural period and damping ratio");
+  add_common(decay_cmd);
+  std::string dof;
+  double offset = std::nan(""), duration = 0.0;
+  bool all = false;
+  decay_cmd->add_option("--dof", dof, "DOF name (surge … yaw, or a mode name)");
+  decay_cmd->add_option("--offset", offset, "initial offset, m or deg (default 1)");
+  decay_cmd->add_option("--duration", duration, "s (default: simulation.duration)");
+  decay_cmd->add_flag("--all", all, "every DOF in turn");
+  auto* eig_cmd = app.add_subcommand("eig", "linearised natural periods and mode shapes");
+  add_common(eig_cmd);
+  auto* rao_cmd = app.add_subcommand("rao", "frequency-domain response of the linear model");
+  add_common(rao_cmd);
+  std::vector<double> periods;
+  rao_cmd->add_option("--periods", periods, "wave periods, s")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return meshes::run_guarded("tdsim", [&] {
+    if (*run_cmd) return run(common);
+    if (*static_cmd) return run_static(common);
+    if (*decay_cmd) return run_decay(common, dof, offset, duration, all);
+    if (*eig_cmd) return run_eig(common);
+    return run_rao(common, periods);
+  });
+}

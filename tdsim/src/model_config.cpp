@@ -1,0 +1,244 @@
+#include "tdsim/model_config.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "meshes/config.hpp"
+#include "meshes/error.hpp"
+
+namespace tdsim {
+
+namespace {
+
+using meshes::ConfigNode;
+
+double non_negative_or(const ConfigNode& node, const std::string& key, double fallback) {
+  const double v = node.number_or(key, fallback);
+  if (!(v >= 0.0)) node.child(key).fail(fmt::format("expected a number >= 0, got {}", v));
+  return v;
+}
+
+/// `{surge: 1e5, surge-pitch: -2.8e6}` (a pair sets both (i, j) and (j, i)) or `{matrix: [[..], ..]}`.
+NamedMatrix parse_named_matrix(const ConfigNode& node) {
+  NamedMatrix m;
+  m.where = node.where();
+  if (!node.is_map())
+    node.fail("expected a map of DOF names (e.g. {surge: 1.0e5, surge-pitch: -2.8e6}) or {matrix: [[..]]}");
+  if (node.has("matrix")) {
+    node.allow_only({"matrix"});
+    const auto rows = node.child("matrix");
+    const auto n = rows.size();
+    Eigen::MatrixXd full(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto row = rows.element(i).as_numbers();
+      if (row.size() != n) rows.element(i).fail(fmt::format("expected {} numbers (a square matrix)", n));
+      for (std::size_t j = 0; j < n; ++j) full(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = row[j];
+    }
+    m.full = full;
+    return m;
+  }
+  for (const auto& key : node.keys()) {
+    const auto value = node.child(key);
+    const auto dash = key.find('-');
+    NamedEntry e{key.substr(0, dash), dash == std::string::npos ? key.substr(0, dash) : key.substr(dash + 1),
+                 value.as_number(), value.where()};
+    m.entries.push_back(e);
+  }
+  return m;
+}
+
+NamedVector parse_named_vector(const ConfigNode& node) {
+  NamedVector v;
+  if (!node.is_map()) node.fail("expected a map of DOF names to numbers (e.g. {heave: -1.6e6})");
+  for (const auto& key : node.keys()) {
+    const auto value = node.child(key);
+    v.entries.push_back({key, key, value.as_number(), value.where()});
+  }
+  return v;
+}
+
+Attachment parse_attachment(const ConfigNode& node) {
+  node.allow_only({"name", "mass", "cog", "inertia"});
+  Attachment a;
+  a.name = node.string("name");
+  a.mass.mass = node.positive("mass");
+  a.mass.cog = node.vector3("cog");
+  const auto inertia = node.child("inertia");
+  const auto i = inertia.as_numbers();
+  if (i.size() != 6) inertia.fail("expected [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] about the cog, kg m²");
+  a.mass.inertia << i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2];
+  return a;
+}
+
+DragMember parse_drag_member(const ConfigNode& node) {
+  node.allow_only({"top", "bottom", "diameter", "cd", "strips"});
+  DragMember d{node.vector3("top"), node.vector3("bottom"), node.positive("diameter"), node.number("cd"), 20};
+  if (d.cd < 0.0) node.child("cd").fail("expected a drag coefficient >= 0");
+  if (node.has("strips")) d.strips = static_cast<int>(node.positive("strips"));
+  if ((d.top - d.bottom).norm() == 0.0) node.fail("top and bottom are the same point");
+  return d;
+}
+
+Hydro parse_hydro(const ConfigNode& node) {
+  node.allow_only({"database", "approach", "radiation", "coupling", "constant_omega", "memory_duration",
+                   "state_space_tolerance", "additional_damping", "additional_stiffness", "drag_members",
+                   "displaced_volume", "cob"});
+  Hydro h;
+  h.where = node.where();
+  h.database = node.path("database");
+  const auto approach = node.string_or("approach", "generalized");
+  if (approach == "generalized") {
+    h.approach = Hydro::Approach::Generalized;
+  } else if (approach == "multibody") {
+    h.approach = Hydro::Approach::Multibody;
+  } else {
+    node.child("approach").fail(fmt::format("unknown approach '{}' (expected generalized or multibody)", approach));
+  }
+  const auto radiation = node.string_or("radiation", "state-space");
+  if (radiation == "state-space") {
+    h.radiation = Hydro::Radiation::StateSpace;
+  } else if (radiation == "convolution") {
+    h.radiation = Hydro::Radiation::Convolution;
+  } else if (radiation == "constant") {
+    h.radiation = Hydro::Radiation::Constant;
+  } else {
+    node.child("radiation")
+        .fail(fmt::format("unknown radiation model '{}' (expected state-space, convolution or constant)", radiation));
+  }
+  const auto coupling = node.string_or("coupling", "full");
+  if (coupling != "full" && coupling != "neglect") {
+    node.child("coupling").fail(fmt::format("unknown coupling '{}' (expected full or neglect)", coupling));
+  }
+  h.coupling = coupling == "full";
+  h.constant_omega = non_negative_or(node, "constant_omega", 0.0);
+  if (h.radiation == Hydro::Radiation::Constant && !node.has("constant_omega")) {
+    node.fail("radiation: constant needs constant_omega (rad/s), the frequency of the constant A and B");
+  }
+  if (node.has("memory_duration")) h.memory_duration = node.positive("memory_duration");
+  if (node.has("state_space_tolerance")) h.state_space_tolerance = node.positive("state_space_tolerance");
+  if (const auto d = node.optional_child("additional_damping")) h.additional_damping = parse_named_matrix(*d);
+  if (const auto k = node.optional_child("additional_stiffness")) h.additional_stiffness = parse_named_matrix(*k);
+  if (const auto members = node.optional_child("drag_members")) {
+    for (std::size_t i = 0; i < members->size(); ++i) h.drag_members.push_back(parse_drag_member(members->element(i)));
+  }
+  if (node.has("displaced_volume")) h.displaced_volume = node.positive("displaced_volume");
+  if (node.has("cob")) h.cob = node.vector3("cob");
+  return h;
+}
+
+Pto parse_pto(const ConfigNode& node) {
+  node.allow_only({"dof", "damping", "stiffness", "quadratic_damping", "coulomb", "coulomb_velocity", "force_limit"});
+  Pto p;
+  p.where = node.where();
+  p.dof = node.string("dof");
+  p.damping = non_negative_or(node, "damping", 0.0);
+  p.stiffness = node.number_or("stiffness", 0.0);
+  p.quadratic_damping = non_negative_or(node, "quadratic_damping", 0.0);
+  p.coulomb = non_negative_or(node, "coulomb", 0.0);
+  if (node.has("coulomb_velocity")) p.coulomb_velocity = node.positive("coulomb_velocity");
+  if (node.has("force_limit")) p.force_limit = node.positive("force_limit");
+  return p;
+}
+
+Mooring parse_mooring(const ConfigNode& node) {
+  node.allow_only({"type", "stiffness", "force"});
+  const auto type = node.string("type");
+  if (type != "linear") {
+    node.child("type").fail(fmt::format("unknown mooring type '{}' (expected linear)", type));
+  }
+  Mooring m;
+  m.present = true;
+  if (const auto k = node.optional_child("stiffness")) m.stiffness = parse_named_matrix(*k);
+  if (const auto f = node.optional_child("force")) m.force = parse_named_vector(*f);
+  return m;
+}
+
+Waves parse_waves(const ConfigNode& node) {
+  Waves w;
+  const auto type = node.string("type");
+  const auto common = [&](std::initializer_list<const char*> keys) {
+    node.allow_only(keys);
+    w.heading_deg = node.number_or("heading_deg", 0.0);
+    if (std::abs(w.heading_deg) > 360.0) node.child("heading_deg").fail("expected a heading within ±360°");
+  };
+  if (type == "still") {
+    node.allow_only({"type"});
+    w.type = Waves::Type::Still;
+  } else if (type == "regular") {
+    common({"type", "height", "period", "heading_deg"});
+    w.type = Waves::Type::Regular;
+    w.height = node.positive("height");
+    w.period = node.positive("period");
+  } else if (type == "jonswap" || type == "pierson-moskowitz") {
+    common({"type", "hs", "tp", "gamma", "heading_deg", "seed", "omega_min", "omega_max"});
+    w.type = type == "jonswap" ? Waves::Type::Jonswap : Waves::Type::PiersonMoskowitz;
+    w.hs = node.positive("hs");
+    w.tp = node.positive("tp");
+    if (type == "jonswap") {
+      w.gamma = node.number_or("gamma", 3.3);
+      if (!(w.gamma >= 1.0)) node.child("gamma").fail("expected a peak enhancement factor >= 1");
+    } else if (node.has("gamma")) {
+      node.child("gamma").fail("gamma is for jonswap only (Pierson-Moskowitz has gamma = 1)");
+    }
+    w.seed = static_cast<unsigned>(non_negative_or(node, "seed", 1.0));
+    w.omega_min = non_negative_or(node, "omega_min", 0.0);
+    w.omega_max = non_negative_or(node, "omega_max", 0.0);
+    if (w.omega_max > 0.0 && w.omega_max <= w.omega_min) node.child("omega_max").fail("expected omega_max > omega_min");
+  } else if (type == "elevation") {
+    common({"type", "file", "heading_deg"});
+    w.type = Waves::Type::Elevation;
+    w.file = node.path("file");
+    if (!std::filesystem::is_regular_file(w.file)) {
+      node.child("file").fail(fmt::format("file '{}' does not exist", w.file.string()));
+    }
+  } else {
+    node.child("type").fail(
+        fmt::format("unknown wave type '{}' (expected still, regular, jonswap, pierson-moskowitz or elevation)", type));
+  }
+  return w;
+}
+
+Simulation parse_simulation(const ConfigNode& node) {
+  node.allow_only({"duration", "dt", "integrator", "ramp", "discard"});
+  Simulation s;
+  s.duration = node.positive("duration");
+  s.dt = node.positive("dt");
+  s.integrator = node.string_or("integrator", "rk4");
+  s.ramp = non_negative_or(node, "ramp", 0.0);
+  s.discard = non_negative_or(node, "discard", 0.0);
+  if (s.discard >= s.duration) node.child("discard").fail("discard must be shorter than the duration");
+  return s;
+}
+
+}  // namespace
+
+ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  const auto root = ConfigNode::load_file_with_overrides(path, overrides);
+  root.allow_only(
+      {"name", "substructure", "attachments", "hydro", "pto", "mooring", "waves", "simulation", "initial", "output"});
+  ModelConfig m;
+  m.file = path;
+  m.name = root.string_or("name", path.stem().string());
+  m.substructure = meshes::load_substructure(root.path("substructure"));
+  if (const auto a = root.optional_child("attachments")) {
+    for (std::size_t i = 0; i < a->size(); ++i) m.attachments.push_back(parse_attachment(a->element(i)));
+  }
+  m.hydro = parse_hydro(root.child("hydro"));
+  if (const auto p = root.optional_child("pto")) {
+    for (std::size_t i = 0; i < p->size(); ++i) m.ptos.push_back(parse_pto(p->element(i)));
+  }
+  if (const auto moor = root.optional_child("mooring")) m.mooring = parse_mooring(*moor);
+  if (const auto w = root.optional_child("waves")) m.waves = parse_waves(*w);
+  m.simulation = parse_simulation(root.child("simulation"));
+  if (const auto i = root.optional_child("initial")) m.initial = parse_named_vector(*i);
+  const auto out = root.child("output");
+  out.allow_only({"file", "dt", "velocities", "accelerations"});
+  m.output.file = out.path("file");
+  m.output.dt = non_negative_or(out, "dt", 0.0);
+  m.output.velocities = out.boolean_or("velocities", false);
+  m.output.accelerations = out.boolean_or("accelerations", false);
+  return m;
+}
+
+}  // namespace tdsim

@@ -1,0 +1,220 @@
+#include "tdsim/simulation.hpp"
+
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <numbers>
+#include <ostream>
+
+#include "meshes/error.hpp"
+#include "tdsim/integrators.hpp"
+
+namespace tdsim {
+
+namespace {
+
+constexpr double degrees = 180.0 / std::numbers::pi;
+
+}  // namespace
+
+std::vector<Channel> output_channels(const System& system) {
+  std::vector<Channel> c;
+  c.push_back({"Time", "s", "simulation time", [](const Sample& s) { return s.state.t; }});
+  c.push_back({"Wave1Elev", "m", "undisturbed wave elevation at the origin",
+               [](const Sample& s) { return s.system.wave_elevation(s.state.t); }});
+  const char* names[6] = {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"};
+  const char* axes[3] = {"x", "y", "z"};
+  for (int k = 0; k < 6; ++k) {
+    const bool angle = k >= 3;
+    const double scale = angle ? degrees : 1.0;
+    c.push_back({fmt::format("Ptfm{}", names[k]), angle ? "deg" : "m",
+                 fmt::format("platform {} (rotation-vector component for angles)", names[k]),
+                 [k, scale](const Sample& s) { return scale * s.state.q[k]; }});
+  }
+  const auto& out = system.config().output;
+  if (out.velocities) {
+    for (int k = 0; k < 6; ++k) {
+      const bool angle = k >= 3;
+      const double scale = angle ? degrees : 1.0;
+      c.push_back({fmt::format("Ptfm{}V{}i", angle ? "R" : "T", axes[k % 3]), angle ? "deg/s" : "m/s",
+                   fmt::format("rate of Ptfm{}", names[k]),
+                   [k, scale](const Sample& s) { return scale * s.state.v[k]; }});
+    }
+  }
+  if (out.accelerations) {
+    for (int k = 0; k < 6; ++k) {
+      const bool angle = k >= 3;
+      const double scale = angle ? degrees : 1.0;
+      c.push_back({fmt::format("Ptfm{}A{}i", angle ? "R" : "T", axes[k % 3]), angle ? "deg/s^2" : "m/s^2",
+                   fmt::format("second derivative of Ptfm{}", names[k]),
+                   [k, scale](const Sample& s) { return scale * s.acceleration[k]; }});
+    }
+  }
+  // Per WEC (component ≥ 1), its DOFs in mode order.
+  const auto& modes = system.structure().modes();
+  const auto& sub = system.structure().substructure();
+  for (int component = 1, wec = 1; component < static_cast<int>(sub.components.size()); ++component) {
+    std::vector<int> dofs;
+    for (int k = 0; k < static_cast<int>(modes.size()); ++k) {
+      if (modes[k].component == component) dofs.push_back(6 + k);
+    }
+    if (dofs.empty()) continue;
+    for (std::size_t d = 0; d < dofs.size(); ++d) {
+      const int dof = dofs[d];
+      const bool angle = system.dof_is_rotation(dof);
+      const double scale = angle ? degrees : 1.0;
+      const std::string id = dofs.size() == 1 ? fmt::format("WEC{}Q", wec) : fmt::format("WEC{}Q{}", wec, d + 1);
+      const std::string& mode = system.dof_names()[static_cast<std::size_t>(dof)];
+      c.push_back({id, angle ? "deg" : "m", fmt::format("{} (relative to the platform)", mode),
+                   [dof, scale](const Sample& s) { return scale * s.state.q[dof]; }});
+      c.push_back({id + "Dot", angle ? "deg/s" : "m/s", fmt::format("rate of {}", mode),
+                   [dof, scale](const Sample& s) { return scale * s.state.v[dof]; }});
+      c.push_back({id + "DDot", angle ? "deg/s^2" : "m/s^2", fmt::format("second derivative of {}", mode),
+                   [dof, scale](const Sample& s) { return scale * s.acceleration[dof]; }});
+    }
+    const Eigen::Vector3d reference = sub.components[static_cast<std::size_t>(component)].position;
+    c.push_back({fmt::format("WEC{}ZDisp", wec), "m",
+                 fmt::format("vertical displacement of {}'s reference point, global", sub.components[component].name),
+                 [component, reference](const Sample& s) {
+                   return s.system.structure().position(component, s.state.q, reference).z() - reference.z();
+                 }});
+    c.push_back({fmt::format("WEC{}Pwr", wec), "W",
+                 fmt::format("power absorbed by {}'s PTO, -F q̇", sub.components[component].name),
+                 [dofs](const Sample& s) {
+                   double p = 0.0;
+                   for (int dof : dofs) p -= s.pto_force[dof] * s.state.v[dof];
+                   return p;
+                 }});
+    ++wec;
+  }
+  return c;
+}
+
+RunOptions run_options(const System& system) {
+  const auto& sim = system.config().simulation;
+  RunOptions o;
+  o.duration = sim.duration;
+  o.dt = sim.dt;
+  o.output_dt = system.config().output.dt;
+  o.discard = sim.discard;
+  o.integrator = sim.integrator;
+  o.where = fmt::format("{}: simulation", system.config().file.string());
+  return o;
+}
+
+RunResult simulate(const System& system, State s, const RunOptions& o) {
+  auto integrator = make_integrator(o.integrator, o.where + ".integrator");
+  const double fastest = system.fastest_rate();
+  if (fastest * o.dt > integrator->stability_limit()) {
+    const double suggestion = 0.5 * integrator->stability_limit() / fastest;
+    throw meshes::InputError(fmt::format(
+        "{}.dt: {} s is too large for {}: the fastest mode of this model ({:.4g} rad/s) needs dt < {:.3g} s; use "
+        "dt = {:.2g} s or integrator: trapezoidal",
+        o.where, o.dt, o.integrator, fastest, integrator->stability_limit() / fastest, suggestion));
+  }
+  const long steps = std::lround(o.duration / o.dt);
+  const long every = o.output_dt > 0.0 ? std::max(1L, std::lround(o.output_dt / o.dt)) : 1L;
+  if (o.output_dt > 0.0 && std::abs(every * o.dt - o.output_dt) > 1e-9 * o.output_dt) {
+    throw meshes::InputError(fmt::format("{}: output.dt ({} s) must be a multiple of simulation.dt ({} s)",
+                                         system.config().file.string(), o.output_dt, o.dt));
+  }
+  RunResult r;
+  r.channels = output_channels(system);
+  const auto start = std::chrono::steady_clock::now();
+  const bool terminal = o.progress && ::isatty(STDERR_FILENO);
+  int reported = -1;
+  Eigen::VectorXd acceleration, rates;
+  for (long step = 0;; ++step) {
+    if (step % every == 0) {
+      system.rates(s, acceleration, rates);
+      const Eigen::VectorXd pto = system.pto_force(s);
+      const Sample sample{system, s, acceleration, pto};
+      std::vector<double> row;
+      row.reserve(r.channels.size());
+      for (const auto& c : r.channels) row.push_back(c.value(sample));
+      for (double v : row) {
+        if (!std::isfinite(v)) {
+          throw meshes::Error(
+              fmt::format("the simulation diverged at t = {:.4g} s (a non-finite output); reduce "
+                          "simulation.dt or check the model",
+                          s.t));
+        }
+      }
+      r.rows.push_back(std::move(row));
+      if (o.keep_dofs) r.dofs.push_back(s.q);
+    }
+    if (step == steps) break;
+    integrator->step(system, s, o.dt);
+    if (o.progress) {
+      const int percent = static_cast<int>(100 * (step + 1) / steps);
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // A bar on a terminal; elsewhere a line every 10 % once the run has taken a few seconds.
+      if (percent != reported && (terminal || (percent % 10 == 0 && elapsed > 3.0))) {
+        reported = percent;
+        const double eta = elapsed * (100.0 - percent) / std::max(percent, 1);
+        if (terminal) {
+          const int filled = percent / 5;
+          fmt::print(stderr, "\r[{}{}] {:3d} %  t = {:.1f} s  elapsed {:.1f} s  ETA {:.1f} s", std::string(filled, '#'),
+                     std::string(20 - filled, '.'), percent, s.t, elapsed, eta);
+          if (percent == 100) fmt::print(stderr, "\n");
+        } else {
+          fmt::print(stderr, "tdsim: {:3d} %  t = {:.1f} s  elapsed {:.1f} s  ETA {:.1f} s\n", percent, s.t, elapsed,
+                     eta);
+        }
+      }
+    }
+  }
+  r.steps = steps;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.statistics.assign(r.channels.size(), Statistics{});
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    double sum = 0.0, squares = 0.0, lo = INFINITY, hi = -INFINITY;
+    long count = 0;
+    for (const auto& row : r.rows) {
+      if (row[0] < o.discard - 1e-9) continue;
+      sum += row[c];
+      squares += row[c] * row[c];
+      lo = std::min(lo, row[c]);
+      hi = std::max(hi, row[c]);
+      ++count;
+    }
+    const double mean = count ? sum / count : 0.0;
+    r.statistics[c] = {mean, count ? std::sqrt(std::max(0.0, squares / count - mean * mean)) : 0.0, lo, hi};
+  }
+  r.final_state = s;
+  return r;
+}
+
+void write_out(std::ostream& out, const System& system, const RunResult& r) {
+  const std::time_t now = std::time(nullptr);
+  out << fmt::format("These predictions were generated by tdsim 0.1.0 on {:%Y-%m-%d at %H:%M:%S}.\n",
+                     fmt::localtime(now));
+  out << fmt::format("Model '{}' ({}): {} DOFs ({}); SI units, angles in deg.\n\n", system.config().name,
+                     system.config().file.string(), system.dof_count(), fmt::join(system.dof_names(), ", "));
+  std::vector<std::string> names, units;
+  for (const auto& c : r.channels) {
+    names.push_back(c.name);
+    units.push_back("(" + c.unit + ")");
+  }
+  out << fmt::format("{}\n{}\n", fmt::join(names, "\t"), fmt::join(units, "\t"));
+  for (const auto& row : r.rows) {
+    std::string line;
+    for (std::size_t i = 0; i < row.size(); ++i) line += fmt::format("{}{:.6E}", i ? "\t" : "", row[i]);
+    out << line << '\n';
+  }
+}
+
+void write_statistics(std::ostream& out, const System& system, const RunResult& r, double discard) {
+  out << fmt::format("# tdsim statistics of '{}' over t >= {} s\n", system.config().name, discard);
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    const auto& s = r.statistics[c];
+    out << fmt::format("{}: {{unit: '{}', mean: {:.9g}, std: {:.9g}, min: {:.9g}, max: {:.9g}}}\n", r.channels[c].name,
+                       r.channels[c].unit, s.mean, s.std, s.min, s.max);
+  }
+}
+
+}  // namespace tdsim

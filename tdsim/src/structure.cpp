@@ -1,0 +1,168 @@
+#include "tdsim/structure.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "meshes/error.hpp"
+
+namespace tdsim {
+
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return s;
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& phi) {
+  const double angle = phi.norm();
+  if (angle == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
+}
+
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
+  const double a = phi.norm();
+  const Eigen::Matrix3d s = skew(phi);
+  // Series below 1e-4 rad: the closed form loses digits to cancellation there.
+  const double c1 = a < 1e-4 ? 0.5 - a * a / 24.0 : (1.0 - std::cos(a)) / (a * a);
+  const double c2 = a < 1e-4 ? 1.0 / 6.0 - a * a / 120.0 : (a - std::sin(a)) / (a * a * a);
+  return Eigen::Matrix3d::Identity() + c1 * s + c2 * s * s;
+}
+
+Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments)
+    : substructure_(substructure), modes_(shapefn::joint_modes(substructure)) {
+  n_ = 6 + static_cast<int>(modes_.size());
+  for (int c = 0; c < static_cast<int>(substructure.components.size()); ++c) {
+    const auto& comp = substructure.components[c];
+    if (!comp.mass) {
+      throw meshes::InputError(
+          fmt::format("{}: component '{}' has no mass properties; tdsim needs the mass, cog "
+                      "and inertia of every component",
+                      comp.where, comp.name));
+    }
+    bodies_.push_back({comp.name, c, *comp.mass});
+  }
+  for (const auto& a : attachments) bodies_.push_back({a.name, 0, a.mass});
+}
+
+Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {
+  JointMotion m;
+  for (int k = 0; k < static_cast<int>(modes_.size()); ++k) {
+    if (modes_[k].component != component) continue;
+    m.point = modes_[k].point;
+    (modes_[k].kind == shapefn::ModeKind::Translation ? m.translation : m.rotation) += q[6 + k] * modes_[k].axis;
+  }
+  return m;
+}
+
+Eigen::Vector3d Structure::position(int component, const Eigen::VectorXd& q, const Eigen::Vector3d& x) const {
+  return shapefn::moved_point(substructure_, modes_, component, q, x);
+}
+
+Eigen::Matrix3d Structure::rotation(int component, const Eigen::VectorXd& q) const {
+  return rotation_matrix(q.segment<3>(3)) * rotation_matrix(joint_motion(component, q).rotation);
+}
+
+Jacobian Structure::jacobian(int component, const Eigen::VectorXd& q, const Eigen::Vector3d& x) const {
+  // The joint moves the point (translation t, then the rotation vector θ about the joint point p, in
+  // platform axes), then the platform moves everything — moved_point's order.
+  const JointMotion jm = joint_motion(component, q);
+  const Eigen::Vector3d r = substructure_.reference_point;
+  const Eigen::Matrix3d rp = rotation_matrix(q.segment<3>(3));
+  const Eigen::Vector3d arm_joint = rotation_matrix(jm.rotation) * (x - jm.point);        // platform axes
+  const Eigen::Vector3d arm_platform = rp * (jm.point + jm.translation + arm_joint - r);  // world axes
+  const Eigen::Matrix3d jl_platform = left_jacobian(q.segment<3>(3));
+  const Eigen::Matrix3d jl_joint = left_jacobian(jm.rotation);
+  Jacobian j = Jacobian::Zero(6, n_);
+  j.block<3, 3>(0, 0).setIdentity();
+  j.block<3, 3>(0, 3) = -skew(arm_platform) * jl_platform;
+  j.block<3, 3>(3, 3) = jl_platform;
+  for (int k = 0; k < static_cast<int>(modes_.size()); ++k) {
+    if (modes_[k].component != component) continue;
+    if (modes_[k].kind == shapefn::ModeKind::Translation) {
+      j.block<3, 1>(0, 6 + k) = rp * modes_[k].axis;
+    } else {
+      const Eigen::Vector3d w = jl_joint * modes_[k].axis;
+      j.block<3, 1>(0, 6 + k) = rp * w.cross(arm_joint);
+      j.block<3, 1>(3, 6 + k) = rp * w;
+    }
+  }
+  return j;
+}
+
+void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& mass,
+                         Eigen::VectorXd& force) const {
+  mass.setZero(n_, n_);
+  force.setZero(n_);
+  // J̇ q̇ as the directional derivative of J along q̇ (central difference; O(h²), about 1e-12 relative).
+  const double speed = v.norm();
+  const double h = speed > 0.0 ? 1e-6 / speed : 0.0;
+  const double g = substructure_.water.gravity;
+  for (const auto& b : bodies_) {
+    const Jacobian j = jacobian(b.component, q, b.mass.cog);
+    const Eigen::Matrix3d r = rotation(b.component, q);
+    const Eigen::Matrix3d inertia = r * b.mass.inertia * r.transpose();
+    Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
+    if (h > 0.0) {
+      bias =
+          (jacobian(b.component, q + h * v, b.mass.cog) - jacobian(b.component, q - h * v, b.mass.cog)) * v / (2.0 * h);
+    }
+    const Eigen::Vector3d omega = j.bottomRows<3>() * v;
+    Eigen::Matrix<double, 6, 1> inertial;  // what the body's momentum balance needs besides J q̈, gravity included
+    inertial.head<3>() = b.mass.mass * (bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
+    inertial.tail<3>() = inertia * bias.tail<3>() + omega.cross(inertia * omega);
+    force.noalias() -= j.transpose() * inertial;
+    mass.noalias() += b.mass.mass * j.topRows<3>().transpose() * j.topRows<3>();
+    mass.noalias() += j.bottomRows<3>().transpose() * inertia * j.bottomRows<3>();
+  }
+}
+
+Eigen::MatrixXd Structure::mass_matrix(const Eigen::VectorXd& q) const {
+  Eigen::MatrixXd m;
+  Eigen::VectorXd f;
+  dynamics(q, Eigen::VectorXd::Zero(n_), m, f);
+  return m;
+}
+
+Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n_);
+  for (const auto& b : bodies_) {
+    f -= b.mass.mass * substructure_.water.gravity * jacobian(b.component, q, b.mass.cog).row(2).transpose();
+  }
+  return f;
+}
+
+Eigen::MatrixXd Structure::gravity_stiffness(const Eigen::VectorXd& q) const {
+  Eigen::MatrixXd k(n_, n_);
+  const double h = 1e-6;
+  for (int i = 0; i < n_; ++i) {
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(n_, i) * h;
+    k.col(i) = -(gravity_force(q + e) - gravity_force(q - e)) / (2.0 * h);
+  }
+  return k;
+}
+
+double Structure::kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  return 0.5 * v.dot(mass_matrix(q) * v);
+}
+
+double Structure::potential_energy(const Eigen::VectorXd& q) const {
+  double e = 0.0;
+  for (const auto& b : bodies_)
+    e += b.mass.mass * substructure_.water.gravity * position(b.component, q, b.mass.cog).z();
+  return e;
+}
+
+double Structure::total_mass() const {
+  double m = 0.0;
+  for (const auto& b : bodies_) m += b.mass.mass;
+  return m;
+}
+
+}  // namespace tdsim

@@ -1,0 +1,432 @@
+#include "tdsim/system.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+
+#include "meshes/build.hpp"
+#include "meshes/error.hpp"
+#include "meshes/hydrostatics.hpp"
+
+namespace tdsim {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Re Σ a_k X(ω_k, β) e^{iω_k t} on every DOF, sampled once.
+class WaveExcitation final : public ForceModel {
+ public:
+  WaveExcitation(const WaveField& waves, const HydroDatabase& db) {
+    const double heading_deg = waves.heading_rad() * 180.0 / pi;
+    series_ = waves.sample(db.mode_count(), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
+      out = omega > 0.0 ? db.excitation_at(omega, heading_deg) : Eigen::VectorXcd::Zero(db.mode_count());
+    });
+  }
+  std::string name() const override { return "wave excitation"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    for (std::size_t j = 0; j < series_.size(); ++j) force[static_cast<Eigen::Index>(j)] += series_[j].at(s.t);
+  }
+
+ private:
+  std::vector<WaveField::Series> series_;
+};
+
+/// F0 − C q (buoyancy; gravity is the structure's).
+class Hydrostatics final : public ForceModel {
+ public:
+  Hydrostatics(Eigen::VectorXd f0, Eigen::MatrixXd c) : f0_(std::move(f0)), c_(std::move(c)) {}
+  std::string name() const override { return "hydrostatics"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    force += f0_ - c_ * s.q;
+  }
+  void add_linear(double, LinearModel& m) const override { m.stiffness += c_; }
+
+ private:
+  Eigen::VectorXd f0_;
+  Eigen::MatrixXd c_;
+};
+
+/// Additional linear damping and stiffness, and the linear mooring: f − K q − B q̇.
+class LinearTerms final : public ForceModel {
+ public:
+  LinearTerms(Eigen::VectorXd f, Eigen::MatrixXd k, Eigen::MatrixXd b)
+      : f_(std::move(f)), k_(std::move(k)), b_(std::move(b)) {}
+  std::string name() const override { return "additional linear terms and mooring"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    force += f_ - k_ * s.q - b_ * s.v;
+  }
+  void add_linear(double, LinearModel& m) const override {
+    m.stiffness += k_;
+    m.damping += b_;
+  }
+
+ private:
+  Eigen::VectorXd f_;
+  Eigen::MatrixXd k_, b_;
+};
+
+/// ẋ = A x + B q̇, F = −C x (the fitted realisation of K).
+class StateSpaceMemory final : public ForceModel {
+ public:
+  explicit StateSpaceMemory(const StateSpaceRadiation& fit) : fit_(fit) {}
+  std::string name() const override { return "radiation (state-space)"; }
+  int state_count() const override { return fit_.state_count(); }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd> rates) const override {
+    force += fit_.force(x);
+    rates = fit_.derivative(x, s.v);
+  }
+
+ private:
+  const StateSpaceRadiation& fit_;
+};
+
+/// −∫ K(t − τ) q̇(τ) dτ over the state's history.
+class ConvolutionMemory final : public ForceModel {
+ public:
+  std::string name() const override { return "radiation (convolution)"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    force += s.convolution->force(s.v);
+  }
+};
+
+/// Radiation damping of one frequency: −B(ω_c) q̇ (its A(ω_c) is in the mass).
+class ConstantDamping final : public ForceModel {
+ public:
+  explicit ConstantDamping(Eigen::MatrixXd b) : b_(std::move(b)) {}
+  std::string name() const override { return "radiation (constant)"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    force -= b_ * s.v;
+  }
+
+ private:
+  Eigen::MatrixXd b_;
+};
+
+/// PTOs on single DOFs (paper eq. 16 and beyond): −b q̇ − k q − b₂ |q̇| q̇ − F_c tanh(q̇/v_c), limited.
+class PowerTakeOffs final : public ForceModel {
+ public:
+  struct Unit {
+    int dof;
+    Pto law;
+  };
+  explicit PowerTakeOffs(std::vector<Unit> units) : units_(std::move(units)) {}
+  std::string name() const override { return "power take-off"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    force += forces(s);
+  }
+  Eigen::VectorXd forces(const State& s) const {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(s.q.size());
+    for (const auto& u : units_) {
+      const double q = s.q[u.dof], v = s.v[u.dof];
+      const double raw = -u.law.damping * v - u.law.stiffness * q - u.law.quadratic_damping * std::abs(v) * v -
+                         u.law.coulomb * std::tanh(v / u.law.coulomb_velocity);
+      f[u.dof] += std::clamp(raw, -u.law.force_limit, u.law.force_limit);
+    }
+    return f;
+  }
+  void add_linear(double, LinearModel& m) const override {
+    for (const auto& u : units_) {
+      m.damping(u.dof, u.dof) += u.law.damping;
+      m.stiffness(u.dof, u.dof) += u.law.stiffness;
+    }
+  }
+
+ private:
+  std::vector<Unit> units_;
+};
+
+/// Strip-theory Morison drag on platform members: ½ ρ C_d D L |u_n| u_n with u_n the part of the
+/// relative velocity (undisturbed wave minus member) normal to the member's current axis. The wave
+/// velocity is taken at the strip's rest position (as HydroDyn does); strips above the MWL are dry.
+class MorisonDrag final : public ForceModel {
+ public:
+  MorisonDrag(const Structure& structure, const WaveField& waves, const std::vector<DragMember>& members,
+              double density)
+      : structure_(structure) {
+    for (const auto& m : members) {
+      const Eigen::Vector3d axis = m.bottom - m.top;
+      for (int k = 0; k < m.strips; ++k) {
+        const Eigen::Vector3d centre = m.top + (k + 0.5) / m.strips * axis;
+        if (centre.z() > 0.0) continue;
+        strips_.push_back({centre, axis.normalized(), 0.5 * density * m.cd * m.diameter * axis.norm() / m.strips});
+      }
+    }
+    if (!waves.still() && !strips_.empty()) {
+      wave_velocity_ =
+          waves.sample(3 * static_cast<int>(strips_.size()), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
+            for (std::size_t i = 0; i < strips_.size(); ++i) {
+              out.segment<3>(3 * static_cast<Eigen::Index>(i)) = waves.velocity_transfer(omega, strips_[i].centre);
+            }
+          });
+    }
+  }
+  std::string name() const override { return "Morison drag"; }
+  void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
+                 Eigen::Ref<Eigen::VectorXd>) const override {
+    const Eigen::Matrix3d rotation = rotation_matrix(s.q.segment<3>(3));
+    for (std::size_t i = 0; i < strips_.size(); ++i) {
+      const auto& strip = strips_[i];
+      const Jacobian j = structure_.jacobian(0, s.q, strip.centre);
+      Eigen::Vector3d relative = -j.topRows<3>() * s.v;
+      if (!wave_velocity_.empty()) {
+        for (int c = 0; c < 3; ++c) relative[c] += wave_velocity_[3 * i + static_cast<std::size_t>(c)].at(s.t);
+      }
+      const Eigen::Vector3d axis = rotation * strip.axis;
+      const Eigen::Vector3d normal = relative - relative.dot(axis) * axis;
+      force.noalias() += j.topRows<3>().transpose() * (strip.coefficient * normal.norm() * normal);
+    }
+  }
+
+ private:
+  struct Strip {
+    Eigen::Vector3d centre, axis;
+    double coefficient;  ///< ½ ρ C_d D L, kg/m
+  };
+  const Structure& structure_;
+  std::vector<Strip> strips_;
+  std::vector<WaveField::Series> wave_velocity_;
+};
+
+/// F0 of a database without a sidecar: the buoyancy ρ g V at the centre of buoyancy, on the 6 rigid
+/// DOFs about the reference point (HydroDyn's balance); V and the cob from the substructure's geometry.
+Eigen::VectorXd rigid_static_buoyancy(const ModelConfig& c, int n, std::vector<std::string>& notes) {
+  double volume;
+  Eigen::Vector3d cob;
+  if (c.hydro.displaced_volume && c.hydro.cob) {
+    volume = *c.hydro.displaced_volume;
+    cob = *c.hydro.cob;
+  } else {
+    const auto built = meshes::build_mesh(c.substructure);
+    const auto h = meshes::compute_hydrostatics(built.whole, c.substructure.reference_point);
+    volume = c.hydro.displaced_volume.value_or(h.volume);
+    cob = c.hydro.cob.value_or(h.cob);
+    notes.push_back(
+        fmt::format("displaced volume {:.6g} m³ and centre of buoyancy ({:.4g}, {:.4g}, {:.4g}) m from "
+                    "the substructure's geometry",
+                    volume, cob.x(), cob.y(), cob.z()));
+  }
+  const double w = c.substructure.water.density * c.substructure.water.gravity * volume;
+  const Eigen::Vector3d arm = cob - c.substructure.reference_point;
+  Eigen::VectorXd f0 = Eigen::VectorXd::Zero(n);
+  f0[2] = w;
+  f0[3] = w * arm.y();
+  f0[4] = -w * arm.x();
+  return f0;
+}
+
+/// Drops the rigid ↔ generalized blocks (coupling: neglect).
+void decouple(Eigen::MatrixXd& m) {
+  if (m.rows() <= 6) return;
+  m.topRightCorner(6, m.cols() - 6).setZero();
+  m.bottomLeftCorner(m.rows() - 6, 6).setZero();
+}
+
+}  // namespace
+
+System::System(const ModelConfig& config)
+    : config_(config),
+      structure_(config.substructure, config.attachments),
+      database_(read_wamit(config.hydro.database, config.substructure.water)) {
+  const int n = structure_.dof_count();
+  dof_names_ = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
+  if (config.hydro.approach == Hydro::Approach::Multibody) {
+    throw meshes::InputError(
+        fmt::format("{}: approach: multibody is not available yet (issue #5); use generalized", config.hydro.where));
+  }
+  if (database_.mode_count() != n) {
+    throw meshes::InputError(fmt::format(
+        "{}: the database '{}' has {} modes but the substructure has {} DOFs ({}); use the database bemgen wrote "
+        "for this substructure",
+        config.hydro.where, config.hydro.database.string(), database_.mode_count(), n, fmt::join(dof_names_, ", ")));
+  }
+  if (!config.hydro.coupling) {
+    for (auto& a : database_.added_mass) decouple(a);
+    for (auto& b : database_.damping) decouple(b);
+    decouple(database_.added_mass_infinite);
+    if (database_.added_mass_zero) decouple(*database_.added_mass_zero);
+    decouple(database_.hydrostatic_stiffness);
+  }
+  const auto& sim = config.simulation;
+  waves_ = std::make_unique<WaveField>(config.waves, sim.duration, sim.ramp, config.substructure.water.depth,
+                                       config.substructure.water.gravity);
+  elevation_ = waves_->sample(1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
+    out[0] = waves_->elevation_transfer(omega, 0.0, 0.0);
+  })[0];
+
+  if (!waves_->still()) models_.push_back(std::make_unique<WaveExcitation>(*waves_, database_));
+  Eigen::VectorXd f0 =
+      database_.static_buoyancy.size() == n ? database_.static_buoyancy : rigid_static_buoyancy(config, n, notes_);
+  models_.push_back(std::make_unique<Hydrostatics>(f0, database_.hydrostatic_stiffness));
+
+  switch (config.hydro.radiation) {
+    case Hydro::Radiation::Constant:
+      hydro_mass_ = database_.added_mass_at(config.hydro.constant_omega);
+      models_.push_back(std::make_unique<ConstantDamping>(database_.damping_at(config.hydro.constant_omega)));
+      break;
+    case Hydro::Radiation::StateSpace:
+    case Hydro::Radiation::Convolution: {
+      hydro_mass_ = database_.added_mass_infinite;
+      if (database_.added_mass_infinite_extrapolated) notes_.push_back("A(∞) extrapolated (no PER = 0 in the .1 file)");
+      const bool convolution = config.hydro.radiation == Hydro::Radiation::Convolution;
+      RetardationOptions options;
+      options.duration = config.hydro.memory_duration;
+      options.dt = convolution ? sim.dt : std::min(0.05, sim.dt * std::ceil(0.05 / sim.dt));
+      retardation_ = retardation_functions(database_, options);
+      if (convolution) {
+        models_.push_back(std::make_unique<ConvolutionMemory>());
+      } else {
+        StateSpaceOptions fit_options;
+        fit_options.tolerance = config.hydro.state_space_tolerance;
+        state_space_ = std::make_unique<StateSpaceRadiation>(fit_state_space(*retardation_, fit_options));
+        notes_.push_back(fmt::format("state-space radiation: {} states, K(t) within {:.2g} % RMS, {}",
+                                     state_space_->state_count(), 100.0 * state_space_->max_relative_rms_error,
+                                     state_space_->dissipative ? "dissipative" : "NOT dissipative on the check grid"));
+        models_.push_back(std::make_unique<StateSpaceMemory>(*state_space_));
+      }
+      break;
+    }
+  }
+
+  Eigen::VectorXd mooring_force = Eigen::VectorXd::Zero(n);
+  for (const auto& e : config.mooring.force.entries) mooring_force[dof_index(e.row, e.where)] += e.value;
+  const Eigen::MatrixXd stiffness =
+      resolve_matrix(*this, config.hydro.additional_stiffness) + resolve_matrix(*this, config.mooring.stiffness);
+  const Eigen::MatrixXd damping = resolve_matrix(*this, config.hydro.additional_damping);
+  if (!stiffness.isZero(0.0) || !damping.isZero(0.0) || !mooring_force.isZero(0.0)) {
+    models_.push_back(std::make_unique<LinearTerms>(mooring_force, stiffness, damping));
+  }
+  if (!config.ptos.empty()) {
+    std::vector<PowerTakeOffs::Unit> units;
+    for (const auto& p : config.ptos) units.push_back({dof_index(p.dof, p.where), p});
+    models_.push_back(std::make_unique<PowerTakeOffs>(units));
+    pto_ = models_.back().get();
+  }
+  if (!config.hydro.drag_members.empty()) {
+    models_.push_back(std::make_unique<MorisonDrag>(structure_, *waves_, config.hydro.drag_members,
+                                                    config.substructure.water.density));
+  }
+  for (const auto& m : models_) {
+    state_offsets_.push_back(state_count_);
+    state_count_ += m->state_count();
+  }
+}
+
+System::~System() = default;
+
+int System::dof_index(const std::string& name, const std::string& where) const {
+  for (std::size_t i = 0; i < dof_names_.size(); ++i) {
+    if (dof_names_[i] == name) return static_cast<int>(i);
+  }
+  throw meshes::InputError(
+      fmt::format("{}: unknown DOF '{}' (expected one of: {})", where, name, fmt::join(dof_names_, ", ")));
+}
+
+bool System::dof_is_rotation(int dof) const {
+  if (dof < 6) return dof >= 3;
+  return structure_.modes()[static_cast<std::size_t>(dof - 6)].kind == shapefn::ModeKind::Rotation;
+}
+
+Eigen::MatrixXd resolve_matrix(const System& system, const NamedMatrix& m) {
+  const int n = system.dof_count();
+  if (m.full) {
+    if (m.full->rows() != n) {
+      throw meshes::InputError(fmt::format("{}: expected a {}×{} matrix (the DOFs: {}), got {}×{}", m.where, n, n,
+                                           fmt::join(system.dof_names(), ", "), m.full->rows(), m.full->cols()));
+    }
+    return *m.full;
+  }
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& e : m.entries) {
+    const int i = system.dof_index(e.row, e.where), j = system.dof_index(e.column, e.where);
+    out(i, j) = e.value;
+    out(j, i) = e.value;
+  }
+  return out;
+}
+
+State System::initial_state() const {
+  State s;
+  const int n = dof_count();
+  s.q = Eigen::VectorXd::Zero(n);
+  s.v = Eigen::VectorXd::Zero(n);
+  s.x = Eigen::VectorXd::Zero(state_count_);
+  for (const auto& e : config_.initial.entries) s.q[dof_index(e.row, e.where)] = e.value;
+  if (retardation_ && config_.hydro.radiation == Hydro::Radiation::Convolution) {
+    s.convolution.emplace(*retardation_);
+    s.convolution->push(s.v);
+  }
+  return s;
+}
+
+void System::rates(const State& s, Eigen::VectorXd& acceleration, Eigen::VectorXd& state_rates) const {
+  Eigen::MatrixXd mass;
+  Eigen::VectorXd force;
+  structure_.dynamics(s.q, s.v, mass, force);
+  mass += hydro_mass_;
+  state_rates.resize(state_count_);
+  for (std::size_t k = 0; k < models_.size(); ++k) {
+    const int offset = state_offsets_[k], count = models_[k]->state_count();
+    models_[k]->add_force(s, s.x.segment(offset, count), force, state_rates.segment(offset, count));
+  }
+  acceleration = mass.llt().solve(force);
+}
+
+void System::commit(State& s) const {
+  if (s.convolution) s.convolution->push(s.v);
+}
+
+Eigen::VectorXd System::pto_force(const State& s) const {
+  if (!pto_) return Eigen::VectorXd::Zero(dof_count());
+  return static_cast<const PowerTakeOffs*>(pto_)->forces(s);
+}
+
+LinearModel System::linearize(double omega) const {
+  const int n = dof_count();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  LinearModel m;
+  m.mass = structure_.mass_matrix(zero);
+  m.damping = Eigen::MatrixXd::Zero(n, n);
+  m.stiffness = structure_.gravity_stiffness(zero);
+  if (config_.hydro.radiation == Hydro::Radiation::Constant) {
+    m.mass += hydro_mass_;
+    m.damping += database_.damping_at(config_.hydro.constant_omega);
+  } else {
+    m.mass += database_.added_mass_at(omega);
+    m.damping += database_.damping_at(omega);
+  }
+  for (const auto& model : models_) model->add_linear(omega, m);
+  m.excitation = database_.excitation_at(omega, waves_->heading_rad() * 180.0 / pi);
+  return m;
+}
+
+double System::fastest_rate() const {
+  // Undamped modes of (M(0) + A_h, C) and the radiation poles.
+  LinearModel m = linearize(database_.omega.size() ? database_.omega[database_.omega.size() - 1] : 1.0);
+  m.mass = structure_.mass_matrix(Eigen::VectorXd::Zero(dof_count())) + hydro_mass_;
+  const Eigen::MatrixXd a = m.mass.llt().solve(m.stiffness);
+  double fastest = 0.0;
+  for (const auto& l : a.eigenvalues()) fastest = std::max(fastest, std::sqrt(std::abs(l)));
+  const Eigen::MatrixXd d = m.mass.llt().solve(m.damping);
+  for (const auto& l : d.eigenvalues()) fastest = std::max(fastest, std::abs(l));
+  if (state_space_) {
+    for (const auto& b : state_space_->blocks) {
+      const Eigen::MatrixXd block = state_space_->A.block(b.offset, b.offset, b.order, b.order);
+      for (const auto& l : block.eigenvalues()) fastest = std::max(fastest, std::abs(l));
+    }
+  }
+  return fastest;
+}
+
+}  // namespace tdsim

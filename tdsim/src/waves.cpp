@@ -1,0 +1,226 @@
+#include "tdsim/waves.hpp"
+
+#include <fftw3.h>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "meshes/error.hpp"
+
+namespace tdsim {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Two columns (t in s, η in m), '#' comments; strictly increasing times.
+std::vector<std::pair<double, double>> read_elevation(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw meshes::IoError(fmt::format("{}: cannot open the wave elevation file", path.string()));
+  std::vector<std::pair<double, double>> samples;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    double t, eta;
+    if (!(words >> t)) continue;
+    if (!(words >> eta) || !std::isfinite(t) || !std::isfinite(eta)) {
+      throw meshes::InputError(
+          fmt::format("{}:{}: expected two numbers, time (s) and elevation (m)", path.string(), number));
+    }
+    if (!samples.empty() && t <= samples.back().first) {
+      throw meshes::InputError(fmt::format("{}:{}: times must increase", path.string(), number));
+    }
+    samples.emplace_back(t, eta);
+  }
+  if (samples.size() < 2) throw meshes::InputError(fmt::format("{}: needs at least two samples", path.string()));
+  return samples;
+}
+
+}  // namespace
+
+double wavenumber(double omega, double depth, double gravity) {
+  const double deep = omega * omega / gravity;
+  if (!std::isfinite(depth) || deep * depth > 20.0) return deep;
+  // Newton on k tanh(kh) = ω²/g from the shallow-water guess; monotone, converges in a few steps.
+  double k = std::max(deep, omega / std::sqrt(gravity * depth));
+  for (int i = 0; i < 50; ++i) {
+    const double t = std::tanh(k * depth);
+    const double step = (k * t - deep) / (t + k * depth * (1.0 - t * t));
+    k -= step;
+    if (std::abs(step) < 1e-14 * k) break;
+  }
+  return k;
+}
+
+double jonswap_density(double omega, double hs, double tp, double gamma) {
+  if (omega <= 0.0) return 0.0;
+  const double wp = 2.0 * pi / tp, f = omega / wp;
+  const double sigma = omega <= wp ? 0.07 : 0.09;
+  return (1.0 / (2.0 * pi)) * (5.0 / 16.0) * hs * hs * tp * std::pow(f, -5.0) * std::exp(-1.25 * std::pow(f, -4.0)) *
+         (1.0 - 0.287 * std::log(gamma)) * std::pow(gamma, std::exp(-0.5 * std::pow((f - 1.0) / sigma, 2)));
+}
+
+WaveField::WaveField(const Waves& waves, double duration, double ramp, double depth, double gravity)
+    : duration_(duration), depth_(depth), gravity_(gravity), heading_(waves.heading_deg * pi / 180.0), ramp_(ramp) {
+  double highest = 0.0;
+  switch (waves.type) {
+    case Waves::Type::Still:
+      delta_omega_ = 2.0 * pi / duration;
+      break;
+    case Waves::Type::Regular: {
+      // The wave's frequency on the grid: the grid period is a whole number of wave periods.
+      const auto periods = static_cast<std::size_t>(std::ceil(duration / waves.period - 1e-9));
+      delta_omega_ = 2.0 * pi / (static_cast<double>(periods) * waves.period);
+      amplitudes_.assign(periods + 1, 0.0);
+      amplitudes_[periods] = 0.5 * waves.height;
+      highest = 2.0 * pi / waves.period;
+      break;
+    }
+    case Waves::Type::Jonswap:
+    case Waves::Type::PiersonMoskowitz: {
+      delta_omega_ = 2.0 * pi / duration;
+      const double wp = 2.0 * pi / waves.tp;
+      const double lo = waves.omega_min > 0.0 ? waves.omega_min : 0.5 * wp;
+      const double hi = waves.omega_max > 0.0 ? waves.omega_max : 5.0 * wp;
+      const double gamma = waves.type == Waves::Type::Jonswap ? waves.gamma : 1.0;
+      const auto last = static_cast<std::size_t>(std::floor(hi / delta_omega_));
+      std::vector<double> density(last + 1, 0.0);
+      double variance = 0.0;
+      for (std::size_t k = 1; k <= last; ++k) {
+        const double w = static_cast<double>(k) * delta_omega_;
+        if (w < lo) continue;
+        density[k] = jonswap_density(w, waves.hs, waves.tp, gamma);
+        variance += density[k] * delta_omega_;
+      }
+      if (variance <= 0.0) throw meshes::InputError("the wave spectrum has no energy between omega_min and omega_max");
+      const double scale = waves.hs * waves.hs / 16.0 / variance;  // exact Hs on this grid
+      std::mt19937_64 random(waves.seed);
+      std::uniform_real_distribution<double> phase(0.0, 2.0 * pi);
+      amplitudes_.assign(last + 1, 0.0);
+      for (std::size_t k = 1; k <= last; ++k) {
+        const double eps = phase(random);  // drawn for every bin, so a band change keeps the others
+        if (density[k] > 0.0) amplitudes_[k] = std::polar(std::sqrt(2.0 * scale * density[k] * delta_omega_), eps);
+      }
+      highest = hi;
+      break;
+    }
+    case Waves::Type::Elevation: {
+      const auto samples = read_elevation(waves.file);
+      if (samples.front().first > 0.0 || samples.back().first < duration) {
+        throw meshes::InputError(fmt::format("{}: the elevation record ({} .. {} s) must cover the run (0 .. {} s)",
+                                             waves.file.string(), samples.front().first, samples.back().first,
+                                             duration));
+      }
+      const double step = (samples[1].first - samples[0].first);
+      const auto n = static_cast<int>(std::ceil(duration / step));
+      delta_omega_ = 2.0 * pi / (n * step);
+      std::vector<double> eta(static_cast<std::size_t>(n));
+      std::size_t j = 0;
+      for (int i = 0; i < n; ++i) {
+        const double t = i * step;
+        while (j + 2 < samples.size() && samples[j + 1].first < t) ++j;
+        const auto& [t0, e0] = samples[j];
+        const auto& [t1, e1] = samples[j + 1];
+        eta[static_cast<std::size_t>(i)] = e0 + (e1 - e0) * (t - t0) / (t1 - t0);
+      }
+      std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(n / 2 + 1));
+      fftw_plan plan =
+          fftw_plan_dft_r2c_1d(n, eta.data(), reinterpret_cast<fftw_complex*>(spectrum.data()), FFTW_ESTIMATE);
+      fftw_execute(plan);
+      fftw_destroy_plan(plan);
+      // Y_k = Σ η_n e^{−iω_k t_n}, so η_n = Re Σ a_k e^{+iω_k t_n} with a_0 = Y_0/N, a_k = 2 Y_k/N.
+      amplitudes_.resize(spectrum.size());
+      for (std::size_t k = 0; k < spectrum.size(); ++k) {
+        const double weight = (k == 0 || 2 * k == static_cast<std::size_t>(n)) ? 1.0 : 2.0;
+        amplitudes_[k] = weight * spectrum[k] / static_cast<double>(n);
+      }
+      highest = pi / step;
+      break;
+    }
+  }
+  // Samples fine enough for the highest frequency (128 per period: cubic interpolation error < 1e-6).
+  sample_step_ = highest > 0.0 ? std::min(2.0 * pi / highest / 128.0, duration / 64.0) : duration / 64.0;
+}
+
+namespace {
+double ramp_factor(double ramp, double t) {
+  if (ramp <= 0.0 || t >= ramp) return 1.0;
+  if (t <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(pi * t / ramp));
+}
+}  // namespace
+
+double WaveField::ramp(double t) const { return ramp_factor(ramp_, t); }
+
+double WaveField::Series::at(double t) const {
+  const auto n = static_cast<long>(values.size());
+  const double s = t / step;
+  const auto i = static_cast<long>(std::floor(s));
+  const double u = s - static_cast<double>(i);
+  const auto v = [&](long k) { return values[static_cast<std::size_t>(((k % n) + n) % n)]; };
+  const double p0 = v(i - 1), p1 = v(i), p2 = v(i + 1), p3 = v(i + 2);
+  const double value =
+      p1 + 0.5 * u * (p2 - p0 + u * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + u * (3.0 * (p1 - p2) + p3 - p0)));
+  return ramp_factor(ramp, t) * value;
+}
+
+std::vector<WaveField::Series> WaveField::sample(
+    int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
+  const double period = 2.0 * pi / delta_omega_;
+  auto n = static_cast<long>(std::ceil(period / sample_step_));
+  n = std::max(n, static_cast<long>(2 * amplitudes_.size() + 2));
+  n += n % 2;
+  std::vector<Series> out(static_cast<std::size_t>(count));
+  for (auto& s : out) {
+    s.step = period / static_cast<double>(n);
+    s.ramp = ramp_;
+    s.values.assign(static_cast<std::size_t>(n), 0.0);
+  }
+  if (still() || count == 0) return out;
+  const auto bins = static_cast<std::size_t>(n / 2 + 1);
+  std::vector<std::vector<std::complex<double>>> spectra(out.size(), std::vector<std::complex<double>>(bins, 0.0));
+  Eigen::VectorXcd h(count);
+  for (std::size_t k = 0; k < amplitudes_.size(); ++k) {
+    if (amplitudes_[k] == 0.0) continue;
+    transfer(static_cast<double>(k) * delta_omega_, h);
+    // FFTW's c2r sums Y_0 + 2 Re Σ Y_k e^{+iω_k t}: Y_k = a_k H / 2 gives Re Σ a_k H e^{iω_k t}.
+    for (int r = 0; r < count; ++r)
+      spectra[static_cast<std::size_t>(r)][k] = amplitudes_[k] * h[r] * (k == 0 ? 1.0 : 0.5);
+  }
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    spectra[r][0] = spectra[r][0].real();
+    fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(spectra[r].data()),
+                                          out[r].values.data(), FFTW_ESTIMATE);
+    fftw_execute(plan);
+    fftw_destroy_plan(plan);
+  }
+  return out;
+}
+
+std::complex<double> WaveField::elevation_transfer(double omega, double x, double y) const {
+  const double k = wavenumber(omega, depth_, gravity_);
+  return std::exp(std::complex<double>(0.0, -k * (x * std::cos(heading_) + y * std::sin(heading_))));
+}
+
+Eigen::Vector3cd WaveField::velocity_transfer(double omega, const Eigen::Vector3d& p) const {
+  if (p.z() > 0.0 || omega <= 0.0) return Eigen::Vector3cd::Zero();
+  const double k = wavenumber(omega, depth_, gravity_);
+  // φ = (ig/ω) Z(z) e^{−ik(x cos β + y sin β)}, η = e^{−ik…}: u = ∇φ.
+  double z_h, z_v;  // Z(z) and Z'(z)/k
+  if (!std::isfinite(depth_) || k * depth_ > 20.0) {
+    z_h = z_v = std::exp(k * p.z());
+  } else {
+    z_h = std::cosh(k * (p.z() + depth_)) / std::cosh(k * depth_);
+    z_v = std::sinh(k * (p.z() + depth_)) / std::cosh(k * depth_);
+  }
+  const std::complex<double> e = elevation_transfer(omega, p.x(), p.y());
+  const double c = gravity_ * k / omega;
+  return {c * z_h * std::cos(heading_) * e, c * z_h * std::sin(heading_) * e, std::complex<double>(0.0, c * z_v) * e};
+}
+
+}  // namespace tdsim

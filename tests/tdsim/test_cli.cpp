@@ -1,0 +1,108 @@
+// The tdsim executable end to end on the OC3 spar with the real WAMIT database (skips without
+// ../shared), and its answers to bad input: one sentence, exit code 1, no output file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "../meshes/helpers.hpp"
+
+namespace {
+
+/// The OC3 example with the shared WAMIT database and outputs in `dir`.
+std::string oc3_arguments(const std::filesystem::path& dir, const std::string& extra = "") {
+  return (test::source_dir() / "examples/oc3/regular.yaml").string() +
+         " --set hydro.database=" + (test::shared_data() / "oc3/Spar").string() +
+         " --set output.file=" + (dir / "oc3.out").string() + " " + extra;
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex("\"" + key + "\": *([-0-9.eE+]+)"))) return NAN;
+  return std::stod(m[1]);
+}
+
+}  // namespace
+
+TEST(TdsimCli, RunWritesTheOutFileAndStatistics) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-run");
+  const auto r = test::run_tool(
+      "tdsim", "run " + oc3_arguments(dir, "--set simulation.duration=60 --set simulation.discard=0 --json --quiet"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream out(dir / "oc3.out");
+  std::string line, names, units;
+  for (int i = 0; i < 3; ++i) std::getline(out, line);
+  std::getline(out, names);
+  std::getline(out, units);
+  EXPECT_EQ(names, "Time\tWave1Elev\tPtfmSurge\tPtfmSway\tPtfmHeave\tPtfmRoll\tPtfmPitch\tPtfmYaw");
+  EXPECT_EQ(units, "(s)\t(m)\t(m)\t(m)\t(m)\t(deg)\t(deg)\t(deg)");
+  int rows = 0;
+  while (std::getline(out, line)) ++rows;
+  EXPECT_EQ(rows, 60 / 0.05 + 1);
+  EXPECT_TRUE(std::filesystem::exists(dir / "oc3.summary.yaml"));
+  EXPECT_GT(json_number(r.out, "steps_per_second"), 0.0);
+}
+
+// Two independent routes to the heave natural period: the eigen-analysis with A(ω_n), and the
+// spectrum of a time-domain free decay with the full radiation memory.
+TEST(TdsimCli, EigenPeriodsAgreeWithFreeDecay) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-eig");
+  const auto eig = test::run_tool("tdsim", "eig " + oc3_arguments(dir, "--json --quiet"));
+  ASSERT_EQ(eig.status, 0) << eig.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      eig.out, m, std::regex("\"period\": *([0-9.eE+]+), *\"omega\": *[0-9.eE+-]+, *\"dominant\": *\"heave\"")))
+      << eig.out;
+  const double eigen_period = std::stod(m[1]);
+  // Jonkman (2010), NREL/TP-500-47535, natural frequencies of the OC3-Hywind system: heave 0.0324 Hz (30.9 s).
+  EXPECT_NEAR(eigen_period, 30.9, 0.02 * 30.9);
+  const auto decay =
+      test::run_tool("tdsim", "decay " + oc3_arguments(dir, "--dof heave --offset 1 --duration 400 --json --quiet"));
+  ASSERT_EQ(decay.status, 0) << decay.err;
+  EXPECT_NEAR(json_number(decay.out, "period"), eigen_period, 0.01 * eigen_period);
+  const double zeta = json_number(decay.out, "damping_ratio");
+  EXPECT_GT(zeta, 0.0);
+  EXPECT_LT(zeta, 0.2);
+}
+
+TEST(TdsimCli, StaticOffsetsBalanceTheMooringForce) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-static");
+  const auto r = test::run_tool("tdsim", "static " + oc3_arguments(dir, "--json --quiet"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Heave is decoupled: (ρgV − m g + F_moor) / (C33 + K33) with V = 8029.21 m³ (geometry), m the
+  // platform, tower and RNA (examples/oc3), C33 = ρ g A_wp (A_wp = π 3.25²), K33 = 11,940 N/m.
+  const double rho = 1025.0, g = 9.80665, pi = 3.14159265358979;
+  const double expected =
+      (rho * g * 8029.21 - (7466330.0 + 249718.0 + 350000.0) * g - 1.607e6) / (rho * g * pi * 3.25 * 3.25 + 11940.0);
+  EXPECT_NEAR(json_number(r.out, "heave"), expected, 0.01 * std::abs(expected) + 1e-3);
+}
+
+TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
+  const auto dir = test::scratch_dir("tdsim-cli-bad");
+  const auto expect = [&](const std::string& arguments, const std::string& words) {
+    const auto r = test::run_tool("tdsim", arguments);
+    EXPECT_EQ(r.status, 1) << arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "oc3.out")) << arguments;
+  };
+  expect("run " + oc3_arguments(dir, "--set simulation.dt=0"), "expected a positive number");
+  expect("run " + oc3_arguments(dir, "--set hydro.colour=red"), "unknown key 'colour'");
+  expect("run " + oc3_arguments(dir, "--set pto=[{dof:\\ wec_ry,\\ damping:\\ 1.0}]"), "unknown DOF 'wec_ry'");
+  if (test::shared_data().empty()) return;
+  // The 7-DOF WindWEC substructure on the 6-DOF spar database.
+  expect("run " + oc3_arguments(dir, "--set substructure=../windwec/substructure-pitching.yaml"), "has 6 modes");
+  // A time step rk4 cannot hold (yaw at 0.74 rad/s): the message suggests one.
+  expect("run " + oc3_arguments(dir, "--set simulation.dt=5"), "too large for rk4");
+  // NaN in a WAMIT file.
+  for (const char* ext : {".1", ".3", ".hst"}) {
+    std::filesystem::copy_file(test::shared_data() / ("oc3/Spar" + std::string(ext)),
+                               dir / ("Spar" + std::string(ext)));
+  }
+  { std::ofstream(dir / "Spar.hst", std::ios::app) << "    3    3  NaN\n"; }
+  expect("run " + (test::source_dir() / "examples/oc3/regular.yaml").string() +
+             " --set hydro.database=" + (dir / "Spar").string() + " --set output.file=" + (dir / "oc3.out").string(),
+         "Spar.hst");
+}

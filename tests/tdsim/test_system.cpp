@@ -1,0 +1,185 @@
+// The coupled system against closed forms and against the frequency domain (issue #5 acceptance):
+// a 1-DOF free decay, energy conservation, the OC3 spar's regular-wave response vs `rao`, PTO power.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "../meshes/helpers.hpp"
+#include "meshes/error.hpp"
+#include "synthetic_database.hpp"
+#include "tdsim/analysis.hpp"
+#include "tdsim/simulation.hpp"
+#include "tdsim/system.hpp"
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double rho = 1025.0, g = 9.80665;
+
+// A floating cylinder, radius 5 m, draft 20 m: V = 500π m³, floating freely with m = ρV.
+const double volume = 500.0 * pi, mass = rho * volume;
+
+std::filesystem::path write_cylinder(const std::filesystem::path& dir) {
+  std::ofstream(dir / "substructure.yaml") << fmt::format(
+      "name: cylinder\nwater: {{depth: inf}}\ncomponents:\n  - name: platform\n    geometry: {{type: cylinder, radius: "
+      "5.0, z_top: 5.0, z_bottom: -20.0}}\n    panel_size: 2.0\n    mass: {}\n    cog: [0, 0, -10]\n    inertia: "
+      "[2.0e8, 2.0e8, 2.0e7, 0, 0, 0]\n",
+      mass);
+  return dir / "substructure.yaml";
+}
+
+/// Diagonal synthetic coefficients for the cylinder.
+test::SyntheticHydro cylinder_hydro(double heave_damping) {
+  test::SyntheticHydro h;
+  h.added_mass = Eigen::VectorXd::Constant(6, 1.0e6).asDiagonal();
+  h.added_mass(3, 3) = h.added_mass(4, 4) = 1.0e8;
+  h.added_mass(5, 5) = 1.0e7;
+  h.damping = Eigen::MatrixXd::Zero(6, 6);
+  h.damping(2, 2) = heave_damping;
+  h.stiffness = Eigen::MatrixXd::Zero(6, 6);
+  h.stiffness(2, 2) = rho * g * 25.0 * pi;  // ρ g A_wp
+  h.stiffness(3, 3) = h.stiffness(4, 4) = 5.0e7;
+  h.excitation = Eigen::VectorXcd::Zero(6);
+  return h;
+}
+
+tdsim::ModelConfig cylinder_model(const std::string& name, const test::SyntheticHydro& h, const std::string& extra) {
+  const auto dir = test::scratch_dir("tdsim-" + name);
+  write_cylinder(dir);
+  test::write_synthetic_database(dir / "cyl", h);
+  std::ofstream(dir / "model.yaml") << fmt::format(
+      "name: {}\nsubstructure: substructure.yaml\nhydro: {{database: cyl, radiation: constant, constant_omega: 1.0, "
+      "displaced_volume: {}, cob: [0, 0, -10]}}\noutput: {{file: out/{}.out}}\n{}",
+      name, volume, name, extra);
+  return tdsim::load_model_config(dir / "model.yaml");
+}
+
+}  // namespace
+
+// (m + a) ẍ + b ẋ + c x = 0 from x(0) = x₀: x = x₀ e^{−ζω t}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t).
+TEST(System, HeaveDecayEqualsTheClosedFormWithEveryIntegrator) {
+  const double b = 2.0e5;
+  const auto h = cylinder_hydro(b);
+  for (const std::string integrator : {"rk4", "abm4", "trapezoidal"}) {
+    const auto config = cylinder_model(
+        "decay-" + integrator, h,
+        fmt::format("simulation: {{duration: 60, dt: 0.01, integrator: {}}}\ninitial: {{heave: 0.5}}\n", integrator));
+    const tdsim::System system(config);
+    auto options = tdsim::run_options(system);
+    options.keep_dofs = true;
+    const auto result = tdsim::simulate(system, system.initial_state(), options);
+    const double m = mass + h.added_mass(2, 2), c = h.stiffness(2, 2);
+    const double omega = std::sqrt(c / m), zeta = b / (2.0 * std::sqrt(c * m)), wd = omega * std::sqrt(1 - zeta * zeta);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < result.rows.size(); ++i) {
+      const double t = result.rows[i][0];
+      const double exact =
+          0.5 * std::exp(-zeta * omega * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+      worst = std::max(worst, std::abs(result.dofs[i][2] - exact));
+    }
+    EXPECT_LT(worst, 1e-3 * 0.5) << integrator;  // 0.1 % of the initial offset
+    EXPECT_LT(result.dofs.back().cwiseAbs().maxCoeff(), 0.5) << integrator;
+  }
+}
+
+// Without damping in still water the total energy — kinetic (structure + added mass), gravity, and the
+// hydrostatic potential F0ᵀq − ½ qᵀ C q taken with a minus — is constant; large offsets exercise the
+// structure's large-rotation terms.
+TEST(System, EnergyIsConservedWithoutDamping) {
+  auto h = cylinder_hydro(0.0);
+  h.stiffness(0, 0) = h.stiffness(1, 1) = 4.0e4;  // a soft horizontal spring (as a mooring would be)
+  h.stiffness(5, 5) = 1.0e7;
+  const auto config = cylinder_model(
+      "energy", h,
+      "simulation: {duration: 1000, dt: 0.05, integrator: rk4}\ninitial: {surge: 3.0, heave: 0.5, roll: 0.05, "
+      "pitch: 0.15, yaw: 0.1}\n");
+  const tdsim::System system(config);
+  const Eigen::MatrixXd a = system.database().added_mass_at(1.0);
+  const Eigen::MatrixXd c = system.database().hydrostatic_stiffness;
+  Eigen::VectorXd f0 = Eigen::VectorXd::Zero(6);
+  f0[2] = rho * g * volume;
+  const auto energy = [&](const tdsim::State& s) {
+    return system.structure().kinetic_energy(s.q, s.v) + 0.5 * s.v.dot(a * s.v) +
+           system.structure().potential_energy(s.q) - f0.dot(s.q) + 0.5 * s.q.dot(c * s.q);
+  };
+  auto options = tdsim::run_options(system);
+  const auto initial = system.initial_state();
+  const auto result = tdsim::simulate(system, initial, options);
+  const double e0 = energy(initial) - system.structure().potential_energy(Eigen::VectorXd::Zero(6));
+  const double e1 = energy(result.final_state) - system.structure().potential_energy(Eigen::VectorXd::Zero(6));
+  EXPECT_GT(e0, 0.0);
+  EXPECT_LT(std::abs(e1 - e0), 1e-3 * e0);
+}
+
+TEST(System, BadInputIsOneClearError) {
+  const auto h = cylinder_hydro(0.0);
+  const auto expect_error = [&](const std::string& extra, const std::string& words) {
+    try {
+      const auto config = cylinder_model("bad", h, extra);
+      const tdsim::System system(config);
+      tdsim::simulate(system, system.initial_state(), tdsim::run_options(system));
+      ADD_FAILURE() << "no error for: " << extra;
+    } catch (const meshes::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expect_error("simulation: {duration: 10, dt: 0.01}\npto: [{dof: wec_ry, damping: 1.0e6}]\n", "unknown DOF 'wec_ry'");
+  expect_error("simulation: {duration: 10, dt: -0.01}\n", "dt");
+  expect_error("simulation: {duration: 10, dt: 0.01, integrator: rk5}\n", "unknown integrator 'rk5'");
+  // Heave at ~0.24 rad/s is slow; a 30 s step is not.
+  expect_error("simulation: {duration: 300, dt: 30.0}\n", "too large for rk4");
+}
+
+// OC3 spar on the real WAMIT database: the steady state in regular waves equals the frequency-domain
+// response of the same linear model (issue #5). Mooring, additional damping and stiffness: Jonkman
+// (2010), NREL/TP-500-47535, and the HydroDyn deck in ../shared/data/oc3.
+TEST(System, Oc3RegularWavesMatchTheFrequencyDomain) {
+  const auto data = test::shared_data();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-oc3-regular");
+  for (const std::string radiation : {"state-space", "convolution"}) {
+    for (double period : {6.0, 10.0, 15.0, 20.0}) {
+      std::ofstream(dir / "model.yaml") << fmt::format(
+          "name: oc3\nsubstructure: {}\nattachments:\n  - {{name: tower, mass: 249718, cog: [0, 0, 43.4], inertia: "
+          "[1.5e9, 1.5e9, 1.0e7, 0, 0, 0]}}\n  - {{name: rna, mass: 350000, cog: [-0.3, 0, 89.5], inertia: [4.4e7, "
+          "2.3e7, 2.6e7, 0, 0, 0]}}\nhydro:\n  database: {}\n  radiation: {}\n  additional_damping: {{surge: 1.0e5, "
+          "sway: 1.0e5, heave: 1.3e5, yaw: 1.3e7}}\n  additional_stiffness: {{yaw: 9.834e7}}\nmooring: {{type: "
+          "linear, stiffness: {{surge: 41180, sway: 41180, heave: 11940, roll: 3.111e8, pitch: 3.111e8, yaw: "
+          "1.156e7, surge-pitch: -2.821e6, sway-roll: 2.821e6}}, force: {{heave: -1.607e6}}}}\nwaves: {{type: "
+          "regular, height: 2.0, period: {}}}\nsimulation: {{duration: 1500, dt: 0.05, ramp: 100}}\noutput: {{file: "
+          "out.out}}\n",
+          (test::source_dir() / "examples/oc3/substructure.yaml").string(), (data / "oc3/Spar").string(), radiation,
+          period);
+      const tdsim::System system(tdsim::load_model_config(dir / "model.yaml"));
+      auto options = tdsim::run_options(system);
+      options.keep_dofs = true;
+      const auto result = tdsim::simulate(system, system.initial_state(), options);
+      const double omega = 2.0 * pi / period;
+      const Eigen::VectorXcd rao = tdsim::response_amplitude(system, omega);
+      // Least-squares amplitude of cos/sin ωt (plus a constant) over the last 10 wave periods.
+      for (int dof : {0, 2, 4}) {
+        Eigen::MatrixXd basis(0, 3);
+        Eigen::VectorXd values(0);
+        std::vector<std::array<double, 4>> rows;
+        for (std::size_t i = 0; i < result.rows.size(); ++i) {
+          const double t = result.rows[i][0];
+          if (t < 1500.0 - 10.0 * period) continue;
+          rows.push_back({std::cos(omega * t), std::sin(omega * t), 1.0, result.dofs[i][dof]});
+        }
+        basis.resize(static_cast<Eigen::Index>(rows.size()), 3);
+        values.resize(static_cast<Eigen::Index>(rows.size()));
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          basis.row(static_cast<Eigen::Index>(i)) << rows[i][0], rows[i][1], rows[i][2];
+          values[static_cast<Eigen::Index>(i)] = rows[i][3];
+        }
+        const Eigen::Vector3d fit = basis.colPivHouseholderQr().solve(values);
+        const double simulated = std::hypot(fit[0], fit[1]), expected = std::abs(rao[dof]) * 1.0;  // amplitude 1 m
+        EXPECT_NEAR(simulated, expected, 0.01 * expected) << radiation << " T = " << period << " s, DOF " << dof;
+      }
+    }
+  }
+}
