@@ -39,6 +39,7 @@ endif()
 add_subdirectory(meshes)
 add_subdirectory(shapefn)
 add_subdirectory(bemgen)
+add_subdirectory(tdsim)
 
 if(BUILD_TESTING)
   enable_testing()

@@ -1,0 +1,71 @@
+// The hydrodynamic database of tdsim: a WAMIT .1 / .3 / .hst set (bemgen's or WAMIT's own, with
+// bemgen's YAML sidecar when present), redimensionalised to SI and interpolated in ω and heading.
+//
+// Units: ω in rad/s, headings in degrees; A in kg, kg m, kg m² (translation/rotation pairs), B in
+// N s/m, N s, N m s; C in N/m, N, N m; X in N or N m per metre of wave amplitude. Phase convention
+// e^{iωt}: the exciting force is Re(X a e^{iωt}).
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "meshes/substructure.hpp"
+
+namespace tdsim {
+
+struct HydroModeInfo {
+  std::string name;
+  bool rotation;  ///< the coordinate is an angle (rad)
+};
+
+struct HydroDatabase {
+  std::filesystem::path prefix;
+  double density = 1025.0, gravity = 9.80665, ulen = 1.0;
+  double depth = std::numeric_limits<double>::infinity();  ///< m; +inf when deep or unknown
+  bool has_sidecar = false;
+  std::vector<HydroModeInfo> modes;  ///< WAMIT indices 1..n
+  Eigen::VectorXd omega;             ///< finite frequencies, rad/s, ascending, unique
+  std::vector<Eigen::MatrixXd> added_mass, damping;  ///< per omega, n×n
+  std::optional<Eigen::MatrixXd> added_mass_zero;    ///< PER = −1 when present
+  Eigen::MatrixXd added_mass_infinite;               ///< PER = 0, else extrapolated
+  bool added_mass_infinite_extrapolated = false;
+  Eigen::VectorXd headings_deg;              ///< ascending
+  std::vector<Eigen::MatrixXcd> excitation;  ///< per omega: n × headings
+  Eigen::MatrixXd hydrostatic_stiffness;     ///< n×n
+  Eigen::VectorXd static_buoyancy;           ///< F0 (n) from the sidecar, else empty
+  struct ComponentBuoyancy {
+    std::string name;
+    double volume;        ///< m³
+    Eigen::Vector3d cob;  ///< m
+  };
+  std::vector<ComponentBuoyancy> components;  ///< from the sidecar, else empty
+
+  int mode_count() const { return static_cast<int>(modes.size()); }
+
+  /// Linear in ω. Below the first frequency: towards A(0) when known, else held; above the last:
+  /// A∞ + (A(ω_max) − A∞)(ω_max/ω)², which tends to A∞ as A(ω) does.
+  Eigen::MatrixXd added_mass_at(double omega) const;
+  /// Linear in ω, from B(0) = 0 below the first frequency; above the last, the power-law tail of
+  /// damping_tail_exponents() — the same B(ω) the retardation functions transform.
+  Eigen::MatrixXd damping_at(double omega) const;
+  /// Linear in ω and heading (periodic in heading when the headings span 360°). Held below the
+  /// first frequency, zero above the last. A heading outside a span under 360° is an InputError.
+  Eigen::VectorXcd excitation_at(double omega, double heading_deg) const;
+
+  /// Per entry, p of the tail B(ω) = B(ω_max) (ω_max/ω)^p beyond ω_max: the log-log slope between
+  /// ω_max and the frequency nearest 0.8 ω_max, clamped to [2, 8]; 3 when the two differ in sign.
+  Eigen::MatrixXd damping_tail_exponents() const;
+};
+
+/// Reads <prefix>.1, .3, .hst (+ <prefix>.yaml, bemgen's sidecar, when present) and redimensionalises
+/// with the water's density and gravity (WAMIT rule: README, bemgen "Outputs"; ULEN from the sidecar,
+/// else `ulen`). Errors (meshes::InputError / IoError): missing file, unparsable line (file:line and
+/// what was expected), NaN/Inf, a mode index beyond the others, inconsistent frequencies between .1
+/// and .3, sidecar ρ/g (or ULEN, when `ulen` ≠ 1) that disagree with `water`.
+HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water, double ulen = 1.0);
+
+}  // namespace tdsim

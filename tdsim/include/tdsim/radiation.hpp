@@ -1,0 +1,103 @@
+// Radiation memory of the Cummins equation, F_rad = −A∞ q̈ − ∫₀^t K(t−τ) q̇(τ) dτ, over the full n×n
+// coupled matrices: retardation functions from B(ω), their inverse transforms (checks), direct
+// convolution and a fitted state-space realisation.
+//
+// Units: t in s, ω in rad/s, K in the units of B per second (N/m/s …), q̇ in m/s or rad/s, forces in
+// N or N m. Phase convention e^{iωt}: ∫₀^∞ K(t) e^{−iωt} dt = B(ω) + iω (A(ω) − A∞).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tdsim/hydro_database.hpp"
+
+namespace tdsim {
+
+/// K(t) = (2/π) ∫₀^∞ B(ω) cos(ωt) dω, n×n at t_k = k·dt, k = 0..steps.
+struct RetardationFunctions {
+  double dt = 0.0;
+  std::vector<Eigen::MatrixXd> values;
+
+  int dof_count() const { return values.empty() ? 0 : static_cast<int>(values.front().rows()); }
+  double duration() const { return dt * static_cast<double>(values.size() - 1); }
+};
+
+/// B(ω) is taken piecewise linear through (0, 0) and the database's frequencies, then the power-law
+/// tail of HydroDatabase::damping_tail_exponents() beyond ω_max; the transform of that curve is exact.
+struct RetardationOptions {
+  double dt = 0.05;        ///< s
+  double duration = 60.0;  ///< cut-off, s
+};
+
+RetardationFunctions retardation_functions(const HydroDatabase& db, const RetardationOptions& options);
+/// The inverse transforms of the piecewise-linear K over [0, T] (checks):
+/// B(ω) = ∫₀^T K(t) cos ωt dt, A(ω) − A∞ = −(1/ω) ∫₀^T K(t) sin ωt dt.
+Eigen::MatrixXd damping_from_retardation(const RetardationFunctions& k, double omega);
+Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, double omega, const Eigen::MatrixXd& a_inf);
+/// A∞ from Ogilvie's relation A∞ = A(ω) + (1/ω) ∫₀^T K(t) sin ωt dt, averaged over the database's
+/// frequencies (used when the database has no PER = 0).
+Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const RetardationFunctions& k);
+
+/// Direct convolution μ(t) = ∫₀^t K(t−τ) q̇(τ) dτ over the stored history (trapezoid rule at the
+/// spacing dt of K, which is zero beyond its duration); the caller pushes q̇ at every committed step
+/// of that same dt.
+class ConvolutionRadiation {
+ public:
+  explicit ConvolutionRadiation(RetardationFunctions k);
+  void reset();
+  /// q̇ at t = t_last + dt (first push: t = 0).
+  void push(const Eigen::VectorXd& velocity);
+  /// −μ(t) at the time of the last push, with `velocity` replacing the last pushed value (so RK
+  /// stages within a step can use their own q̇ for the τ = t end point). Zero before the second push.
+  Eigen::VectorXd force(const Eigen::VectorXd& velocity) const;
+
+  double dt() const { return k_.dt; }
+  int dof_count() const { return k_.dof_count(); }
+
+ private:
+  RetardationFunctions k_;
+  Eigen::MatrixXd history_;  ///< q̇ per column, a ring buffer of the last steps + 1 pushes
+  long pushes_ = 0;
+  Eigen::VectorXd older_part_;  ///< the trapezoid sum over every pushed sample but the last
+};
+
+/// State-space approximation, per matrix entry (i,j): ẋ = A x + B q̇_j, μ_ij = C x, assembled into one
+/// block system ẋ_r = A_r x_r + B_r q̇, F_rad,memory = −C_r x_r.
+struct StateSpaceRadiation {
+  Eigen::MatrixXd A, B, C;      ///< ns×ns (block diagonal), ns×n, n×ns
+  std::vector<int> entry_order;  ///< n*n, row-major (i*n + j), the order of each entry (0 = skipped)
+  double max_relative_rms_error = 0.0;  ///< of the fitted K vs K, relative to each entry's max |K|
+  /// of the fitted H(iω) vs K's transform, max over the check grid relative to each entry's max |H|
+  double max_relative_transfer_error = 0.0;
+  bool dissipative = false;
+  /// the tolerance the orders were chosen to: the stated one, halved (up to 4 times) until dissipative
+  double tolerance = 0.0;
+  /// min over the check grid of the smallest eigenvalue of D B_fit(ω) D, D = diag(1/√max_ω B_fit,ii)
+  /// (≥ −1e-3 counts as dissipative).
+  double min_scaled_dissipation = 0.0;
+  struct Block {
+    int row, col, offset, order;  ///< entry (row, col); its states offset .. offset + order − 1
+  };
+  std::vector<Block> blocks;
+
+  int state_count() const { return static_cast<int>(A.rows()); }
+  /// H(iω) = C (iωI − A)^{-1} B ≈ B(ω) + iω (A(ω) − A∞).
+  Eigen::MatrixXcd transfer(double omega) const;
+  /// ẋ_r = A_r x_r + B_r q̇, block by block (cost O(Σ order²), not O(ns²)).
+  Eigen::VectorXd derivative(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const;
+  /// The memory force −C_r x_r.
+  Eigen::VectorXd force(const Eigen::VectorXd& x) const;
+};
+
+struct StateSpaceOptions {
+  double tolerance = 0.02;  ///< relative RMS error of each entry's K, relative to its max |K|
+  int max_order = 12;
+};
+
+/// Per entry: the eigensystem realisation (Kung) of the Hankel matrix of K samples gives the poles
+/// of each order; the residues are then fitted to every sample by least squares; the lowest stable
+/// order whose K (RMS) and H(iω) (max over ω = 0 and 400 frequencies from π/T to π/dt) are both
+/// within the tolerance is kept (else the most accurate). Entries whose K vanishes are skipped.
+StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSpaceOptions& options);
+
+}  // namespace tdsim

@@ -1,0 +1,455 @@
+#include "tdsim/radiation.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "meshes/error.hpp"
+
+namespace tdsim {
+
+namespace {
+
+/// A piecewise-linear function of x through (x_k, f_k) (f_k flattened n×n matrices, one per column),
+/// integrated exactly against cos(yx) and sin(yx) over [x_0, x_N]. Summing the segments' antiderivatives
+/// leaves the end values and, at every node, the jump of the slope s_{k−1} − s_k (s_{−1} = s_N = 0).
+struct PiecewiseLinear {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd f;           ///< entries × nodes
+  Eigen::MatrixXd slope_jump;  ///< entries × nodes
+
+  PiecewiseLinear(Eigen::VectorXd nodes, Eigen::MatrixXd values) : x(std::move(nodes)), f(std::move(values)) {
+    const Eigen::Index n = x.size();
+    slope_jump = Eigen::MatrixXd::Zero(f.rows(), n);
+    for (Eigen::Index k = 0; k + 1 < n; ++k) {
+      const Eigen::VectorXd s = (f.col(k + 1) - f.col(k)) / (x(k + 1) - x(k));
+      slope_jump.col(k) -= s;
+      slope_jump.col(k + 1) += s;
+    }
+  }
+
+  /// ∫ f(x) dx (y → 0 of the cosine transform).
+  Eigen::VectorXd integral() const {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(f.rows());
+    for (Eigen::Index k = 0; k + 1 < x.size(); ++k) sum += 0.5 * (x(k + 1) - x(k)) * (f.col(k) + f.col(k + 1));
+    return sum;
+  }
+  /// ∫ x f(x) dx (the limit y → 0 of the sine transform divided by y); Simpson is exact on each segment.
+  Eigen::VectorXd first_moment() const {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(f.rows());
+    for (Eigen::Index k = 0; k + 1 < x.size(); ++k) {
+      const double h = x(k + 1) - x(k), mid = 0.5 * (x(k) + x(k + 1));
+      sum += h / 6.0 * (x(k) * f.col(k) + 2.0 * mid * (f.col(k) + f.col(k + 1)) + x(k + 1) * f.col(k + 1));
+    }
+    return sum;
+  }
+  Eigen::VectorXd cosine(double y) const {
+    const Eigen::Index last = x.size() - 1;
+    const Eigen::VectorXd weights = (x * y).array().cos() / (y * y);
+    return slope_jump * weights + (f.col(last) * std::sin(y * x(last)) - f.col(0) * std::sin(y * x(0))) / y;
+  }
+  Eigen::VectorXd sine(double y) const {
+    const Eigen::Index last = x.size() - 1;
+    const Eigen::VectorXd weights = (x * y).array().sin() / (y * y);
+    return slope_jump * weights + (f.col(0) * std::cos(y * x(0)) - f.col(last) * std::cos(y * x(last))) / y;
+  }
+};
+
+Eigen::MatrixXd as_matrix(const Eigen::VectorXd& flat, Eigen::Index n) {
+  return Eigen::Map<const Eigen::MatrixXd>(flat.data(), n, n);
+}
+
+PiecewiseLinear retardation_curve(const RetardationFunctions& k) {
+  const Eigen::Index n = k.dof_count(), steps = Eigen::Index(k.values.size());
+  Eigen::MatrixXd values(n * n, steps);
+  for (Eigen::Index s = 0; s < steps; ++s) values.col(s) = k.values[s].reshaped();
+  return {Eigen::VectorXd::LinSpaced(steps, 0.0, k.dt * double(steps - 1)), std::move(values)};
+}
+
+// Below this ω·dt the transforms use their ω → 0 limits (the node sums cancel to round-off there).
+constexpr double kSmallPhase = 1e-6;
+
+}  // namespace
+
+RetardationFunctions retardation_functions(const HydroDatabase& db, const RetardationOptions& options) {
+  if (!(options.dt > 0.0) || !(options.duration >= options.dt)) {
+    throw meshes::InputError(fmt::format("retardation functions need dt > 0 and a duration ≥ dt, got dt = {} s and {} s",
+                                         options.dt, options.duration));
+  }
+  const Eigen::Index n = db.mode_count(), m = db.omega.size();
+  const double w_max = db.omega(m - 1);
+  // Tail nodes: a geometric grid (ratio 1.05, linear-interpolation error < 0.1 % for p ≤ 8) up to
+  // 10⁴ ω_max, where even a p = 2 tail has given all but 10⁻⁴ of its integral.
+  std::vector<double> tail;
+  for (double w = w_max * 1.05; w <= 1e4 * w_max; w *= 1.05) tail.push_back(w);
+  const Eigen::Index nodes = 1 + m + Eigen::Index(tail.size());
+  Eigen::VectorXd w(nodes);
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n * n, nodes);  // B(0) = 0
+  w(0) = 0.0;
+  for (Eigen::Index k = 0; k < m; ++k) {
+    w(1 + k) = db.omega(k);
+    b.col(1 + k) = db.damping[k].reshaped();
+  }
+  const Eigen::VectorXd p = db.damping_tail_exponents().reshaped();
+  const Eigen::VectorXd b_max = db.damping[m - 1].reshaped();
+  for (std::size_t k = 0; k < tail.size(); ++k) {
+    const Eigen::Index node = 1 + m + Eigen::Index(k);
+    w(node) = tail[k];
+    for (Eigen::Index e = 0; e < n * n; ++e) b(e, node) = b_max(e) * std::pow(w_max / tail[k], p(e));
+  }
+  const PiecewiseLinear curve(std::move(w), std::move(b));
+
+  RetardationFunctions k;
+  k.dt = options.dt;
+  const auto steps = static_cast<Eigen::Index>(std::round(options.duration / options.dt));
+  k.values.reserve(std::size_t(steps + 1));
+  for (Eigen::Index s = 0; s <= steps; ++s) {
+    const double t = options.dt * double(s);
+    const Eigen::VectorXd flat = (s == 0 ? curve.integral() : curve.cosine(t)) * (2.0 / std::numbers::pi);
+    k.values.push_back(as_matrix(flat, n));
+  }
+  return k;
+}
+
+Eigen::MatrixXd damping_from_retardation(const RetardationFunctions& k, double omega) {
+  const PiecewiseLinear curve = retardation_curve(k);
+  const Eigen::Index n = k.dof_count();
+  if (omega * k.dt < kSmallPhase) return as_matrix(curve.integral(), n);
+  return as_matrix(curve.cosine(omega), n);
+}
+
+Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, double omega, const Eigen::MatrixXd& a_inf) {
+  const PiecewiseLinear curve = retardation_curve(k);
+  const Eigen::Index n = k.dof_count();
+  if (omega * k.dt < kSmallPhase) return a_inf - as_matrix(curve.first_moment(), n);
+  return a_inf - as_matrix(curve.sine(omega), n) / omega;
+}
+
+Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const RetardationFunctions& k) {
+  // The upper half of the range: there the cut-off of K at its duration matters least.
+  const Eigen::Index m = db.omega.size();
+  const double w_max = db.omega(m - 1);
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(db.mode_count(), db.mode_count());
+  int count = 0;
+  for (Eigen::Index s = 0; s < m; ++s) {
+    if (db.omega(s) < 0.5 * w_max && s != m - 1) continue;
+    sum += db.added_mass[s] - added_mass_from_retardation(k, db.omega(s), Eigen::MatrixXd::Zero(sum.rows(), sum.cols()));
+    ++count;
+  }
+  return sum / double(count);
+}
+
+ConvolutionRadiation::ConvolutionRadiation(RetardationFunctions k) : k_(std::move(k)) {
+  if (k_.values.empty() || !(k_.dt > 0.0)) throw meshes::InputError("convolution radiation needs retardation functions");
+  reset();
+}
+
+void ConvolutionRadiation::reset() {
+  history_ = Eigen::MatrixXd::Zero(dof_count(), Eigen::Index(k_.values.size()));
+  older_part_ = Eigen::VectorXd::Zero(dof_count());
+  pushes_ = 0;
+}
+
+void ConvolutionRadiation::push(const Eigen::VectorXd& velocity) {
+  const long capacity = long(history_.cols()), steps = capacity - 1;
+  const long m = pushes_++;  // the time index t_m = m dt of this sample
+  history_.col(m % capacity) = velocity;
+  // Trapezoid over the window [max(0, t_m − T), t_m]: its two end samples weigh dt/2.
+  older_part_.setZero();
+  const long lags = std::min(m, steps);
+  for (long lag = 1; lag <= lags; ++lag) {
+    const double weight = lag == lags ? 0.5 : 1.0;
+    older_part_.noalias() += weight * k_.values[std::size_t(lag)] * history_.col((m - lag) % capacity);
+  }
+  older_part_ *= k_.dt;
+}
+
+Eigen::VectorXd ConvolutionRadiation::force(const Eigen::VectorXd& velocity) const {
+  if (pushes_ < 2) return Eigen::VectorXd::Zero(dof_count());
+  return -(older_part_ + 0.5 * k_.dt * k_.values[0] * velocity);
+}
+
+Eigen::MatrixXcd StateSpaceRadiation::transfer(double omega) const {
+  const Eigen::Index n = C.rows();
+  Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(n, n);
+  const std::complex<double> iw(0.0, omega);
+  for (const auto& blk : blocks) {
+    const Eigen::MatrixXcd shifted = iw * Eigen::MatrixXcd::Identity(blk.order, blk.order) -
+                                     A.block(blk.offset, blk.offset, blk.order, blk.order).cast<std::complex<double>>();
+    const Eigen::VectorXcd solved = shifted.partialPivLu().solve(
+        B.block(blk.offset, blk.col, blk.order, 1).cast<std::complex<double>>());
+    h(blk.row, blk.col) = (C.block(blk.row, blk.offset, 1, blk.order).cast<std::complex<double>>() * solved)(0);
+  }
+  return h;
+}
+
+Eigen::VectorXd StateSpaceRadiation::derivative(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const {
+  Eigen::VectorXd dx(x.size());
+  for (const auto& blk : blocks) {
+    dx.segment(blk.offset, blk.order).noalias() =
+        A.block(blk.offset, blk.offset, blk.order, blk.order) * x.segment(blk.offset, blk.order) +
+        B.block(blk.offset, blk.col, blk.order, 1) * velocity(blk.col);
+  }
+  return dx;
+}
+
+Eigen::VectorXd StateSpaceRadiation::force(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(C.rows());
+  for (const auto& blk : blocks) {
+    f(blk.row) -= C.row(blk.row).segment(blk.offset, blk.order).dot(x.segment(blk.offset, blk.order));
+  }
+  return f;
+}
+
+namespace {
+
+/// One entry's realisation in real modal form: 1×1 blocks [s] for real poles, 2×2 blocks
+/// [[σ, ω₀], [−ω₀, σ]] for pairs σ ± iω₀; input vector b, output row c; K(t) ≈ c e^{At} b.
+struct EntryFit {
+  std::vector<std::complex<double>> poles;  ///< one per block (Im ≥ 0)
+  Eigen::MatrixXd a;
+  Eigen::VectorXd b, c;
+  double rms_error = std::numeric_limits<double>::infinity();  ///< of K, relative to max |K|
+  double transfer_error = std::numeric_limits<double>::infinity();  ///< of H, relative to max |H|
+
+  double error() const { return std::max(rms_error, transfer_error); }
+  /// c (pI − a)⁻¹ b at p = iω, block by block: 1/(p − s) for a real pole, and for a pair
+  /// (c₁ ω₀ + c₂ (p − σ)) / ((p − σ)² + ω₀²), the Laplace transform of e^{σt}(c₁ sin ω₀t + c₂ cos ω₀t).
+  std::complex<double> transfer(double omega) const {
+    const std::complex<double> p(0.0, omega);
+    std::complex<double> h = 0.0;
+    Eigen::Index col = 0;
+    for (const auto& s : poles) {
+      if (s.imag() == 0.0) {
+        h += c(col++) / (p - s.real());
+      } else {
+        const std::complex<double> shifted = p - s.real();
+        h += (c(col) * s.imag() + c(col + 1) * shifted) / (shifted * shifted + s.imag() * s.imag());
+        col += 2;
+      }
+    }
+    return h;
+  }
+};
+
+/// Poles of the order-`order` Kung realisation (shift invariance of the observability factor), or
+/// nothing when one is unstable or sits on the negative real axis of z (no continuous counterpart).
+std::optional<std::vector<std::complex<double>>> kung_poles(const Eigen::MatrixXd& u, const Eigen::VectorXd& sigma,
+                                                            int order, double spacing) {
+  const Eigen::Index r = u.rows();
+  const Eigen::MatrixXd factor = u.leftCols(order) * sigma.head(order).cwiseSqrt().asDiagonal();
+  const Eigen::MatrixXd ad = factor.topRows(r - 1).colPivHouseholderQr().solve(factor.bottomRows(r - 1));
+  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(ad, false).eigenvalues();
+  std::vector<std::complex<double>> poles;
+  for (const auto& zk : z) {
+    if (std::abs(zk) >= 1.0 || (zk.imag() == 0.0 && zk.real() <= 0.0)) return std::nullopt;
+    if (zk.imag() < 0.0) continue;  // the conjugate of a pole kept
+    poles.push_back(std::log(zk) / spacing);
+  }
+  return poles;
+}
+
+/// K_ij's samples and its transform H(iω) = ∫₀^T K e^{−iωt} dt on the check grid.
+struct EntryData {
+  Eigen::VectorXd samples;
+  Eigen::VectorXcd transfer;
+};
+
+/// Residues of `poles` fitted to every sample (spacing dt) by least squares, and both errors.
+EntryFit fit_residues(std::vector<std::complex<double>> poles, const EntryData& data, const Eigen::VectorXd& grid,
+                      double dt) {
+  int order = 0;
+  for (const auto& s : poles) order += s.imag() == 0.0 ? 1 : 2;
+  const Eigen::Index count = data.samples.size();
+  Eigen::MatrixXd basis(count, order);
+  EntryFit fit;
+  fit.a = Eigen::MatrixXd::Zero(order, order);
+  fit.b = Eigen::VectorXd::Zero(order);
+  int col = 0;
+  for (const auto& s : poles) {
+    for (Eigen::Index k = 0; k < count; ++k) {
+      const double t = dt * double(k), decay = std::exp(s.real() * t);
+      basis(k, col) = decay * (s.imag() == 0.0 ? 1.0 : std::sin(s.imag() * t));
+      if (s.imag() != 0.0) basis(k, col + 1) = decay * std::cos(s.imag() * t);
+    }
+    if (s.imag() == 0.0) {
+      fit.a(col, col) = s.real();
+      fit.b(col) = 1.0;
+      ++col;
+    } else {  // e^{At} [0, 1]ᵀ = e^{σt} [sin ω₀t, cos ω₀t]ᵀ
+      fit.a.block(col, col, 2, 2) << s.real(), s.imag(), -s.imag(), s.real();
+      fit.b(col + 1) = 1.0;
+      col += 2;
+    }
+  }
+  fit.poles = std::move(poles);
+  fit.c = basis.colPivHouseholderQr().solve(data.samples);
+  fit.rms_error = std::sqrt((basis * fit.c - data.samples).squaredNorm() / double(count)) /
+                  data.samples.cwiseAbs().maxCoeff();
+  double worst = 0.0;
+  for (Eigen::Index g = 0; g < grid.size(); ++g) worst = std::max(worst, std::abs(fit.transfer(grid(g)) - data.transfer(g)));
+  fit.transfer_error = worst / data.transfer.cwiseAbs().maxCoeff();
+  return fit;
+}
+
+/// Realisations of one entry by increasing order, computed once and kept, so that a tighter
+/// tolerance only adds orders.
+class EntryFitter {
+ public:
+  EntryFitter(EntryData data, const Eigen::VectorXd& grid, double dt) : data_(std::move(data)), grid_(grid), dt_(dt) {
+    // The Hankel matrix of at most ~200 samples (every stride-th); its singular values rank the orders.
+    const Eigen::Index size = data_.samples.size();
+    stride_ = std::max<Eigen::Index>(1, (size + 199) / 200);
+    const Eigen::Index count = (size - 1) / stride_ + 1, rows = count / 2;
+    Eigen::MatrixXd hankel(rows, count - rows);
+    for (Eigen::Index a = 0; a < rows; ++a) {
+      for (Eigen::Index b = 0; b < count - rows; ++b) hankel(a, b) = data_.samples((a + b) * stride_);
+    }
+    const Eigen::BDCSVD<Eigen::MatrixXd> svd(hankel, Eigen::ComputeThinU);
+    u_ = svd.matrixU();
+    sigma_ = svd.singularValues();
+  }
+
+  /// The lowest order whose K (RMS) and H(iω) (max over the grid) are both within the tolerance,
+  /// else the most accurate one up to max_order.
+  const EntryFit& fit(const StateSpaceOptions& options) {
+    const int highest = std::min<int>(options.max_order, int(u_.rows()) - 2);
+    const EntryFit* best = nullptr;
+    for (int order = 1; order <= highest; ++order) {
+      while (int(by_order_.size()) < order) {
+        auto poles = kung_poles(u_, sigma_, int(by_order_.size()) + 1, dt_ * double(stride_));
+        by_order_.push_back(poles ? std::optional(fit_residues(std::move(*poles), data_, grid_, dt_)) : std::nullopt);
+      }
+      const auto& candidate = by_order_[std::size_t(order - 1)];
+      if (!candidate) continue;
+      if (!best || candidate->error() < best->error()) best = &*candidate;
+      if (best->error() <= options.tolerance) break;
+    }
+    if (!best) throw meshes::Error("no stable realisation");
+    return *best;
+  }
+
+ private:
+  EntryData data_;
+  const Eigen::VectorXd& grid_;
+  double dt_;
+  Eigen::Index stride_;
+  Eigen::MatrixXd u_;
+  Eigen::VectorXd sigma_;
+  std::vector<std::optional<EntryFit>> by_order_;
+};
+
+}  // namespace
+
+namespace {
+
+/// λ_min of D B_fit(ω) D over the grid, B_fit = sym Re H(iω), D = diag(1/√max_ω B_fit,ii): the
+/// dissipation check, scaled so that translations and rotations weigh alike.
+double min_scaled_dissipation(const StateSpaceRadiation& ss, const Eigen::VectorXd& grid) {
+  const Eigen::Index n = ss.C.rows();
+  std::vector<Eigen::MatrixXd> b_fit;
+  Eigen::VectorXd diagonal_peak = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index g = 0; g < grid.size(); ++g) {
+    const Eigen::MatrixXd re = ss.transfer(grid(g)).real();
+    b_fit.push_back(0.5 * (re + re.transpose()));
+    diagonal_peak = diagonal_peak.cwiseMax(b_fit.back().diagonal());
+  }
+  const Eigen::VectorXd scale = diagonal_peak.unaryExpr([](double d) { return d > 0.0 ? 1.0 / std::sqrt(d) : 0.0; });
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& b : b_fit) {
+    const Eigen::MatrixXd scaled = scale.asDiagonal() * b * scale.asDiagonal();
+    lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues()(0));
+  }
+  return lowest;
+}
+
+}  // namespace
+
+StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSpaceOptions& options) {
+  if (options.max_order < 1 || !(options.tolerance > 0.0)) {
+    throw meshes::InputError(fmt::format("state-space fit needs max_order ≥ 1 and tolerance > 0, got {} and {}",
+                                         options.max_order, options.tolerance));
+  }
+  const Eigen::Index n = k.dof_count(), count = Eigen::Index(k.values.size());
+  Eigen::MatrixXd peak = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& v : k.values) peak = peak.cwiseMax(v.cwiseAbs());
+  const double largest_diagonal = peak.diagonal().maxCoeff();
+
+  // The check grid: ω = 0, then geometric from π/T to π/dt; K's exact transform on it.
+  constexpr int kGrid = 400;
+  const double low = std::numbers::pi / k.duration(), high = std::numbers::pi / k.dt;
+  Eigen::VectorXd grid(kGrid + 1);
+  grid(0) = 0.0;
+  for (int g = 0; g < kGrid; ++g) grid(g + 1) = low * std::pow(high / low, double(g) / double(kGrid - 1));
+  const PiecewiseLinear curve = retardation_curve(k);
+  Eigen::MatrixXcd transform(n * n, grid.size());
+  transform.col(0) = curve.integral().cast<std::complex<double>>();
+  for (Eigen::Index g = 1; g < grid.size(); ++g) {
+    transform.col(g) = curve.cosine(grid(g)).cast<std::complex<double>>() -
+                       std::complex<double>(0.0, 1.0) * curve.sine(grid(g)).cast<std::complex<double>>();
+  }
+
+  // Entries that carry memory: a diagonal against the largest one, an off-diagonal against the
+  // bound √(K_ii(0) K_jj(0)) that a positive semidefinite B(ω) imposes on it.
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> entries;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double bound = i == j ? 1e-9 * largest_diagonal : 1e-4 * std::sqrt(peak(i, i) * peak(j, j));
+      if (peak(i, j) > bound && peak(i, j) > 0.0) entries.emplace_back(i, j);
+    }
+  }
+
+  // Fit to the stated tolerance; while the result is not dissipative, tighten it (errors of a few
+  // per cent where B(ω) is near singular or near zero are what makes B_fit indefinite).
+  std::vector<EntryFitter> fitters;
+  for (auto [i, j] : entries) {
+    EntryData data{Eigen::VectorXd(count), transform.row(j * n + i).transpose()};  // column-major flattening
+    for (Eigen::Index s = 0; s < count; ++s) data.samples(s) = k.values[std::size_t(s)](i, j);
+    fitters.emplace_back(std::move(data), grid, k.dt);
+  }
+  StateSpaceRadiation ss;
+  StateSpaceOptions attempt = options;
+  for (int tightening = 0; tightening <= 4; ++tightening, attempt.tolerance *= 0.5) {
+    ss = StateSpaceRadiation{};
+    ss.tolerance = attempt.tolerance;
+    ss.entry_order.assign(std::size_t(n * n), 0);
+    std::vector<std::pair<StateSpaceRadiation::Block, const EntryFit*>> fits;
+    int states = 0;
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      const auto [i, j] = entries[e];
+      const EntryFit* fit = nullptr;
+      try {
+        fit = &fitters[e].fit(attempt);
+      } catch (const meshes::Error&) {
+        throw meshes::Error(fmt::format("the retardation function K({},{}) has no stable realisation up to order {}",
+                                        i + 1, j + 1, options.max_order));
+      }
+      const int order = int(fit->a.rows());
+      ss.entry_order[std::size_t(i * n + j)] = order;
+      ss.max_relative_rms_error = std::max(ss.max_relative_rms_error, fit->rms_error);
+      ss.max_relative_transfer_error = std::max(ss.max_relative_transfer_error, fit->transfer_error);
+      fits.push_back({{int(i), int(j), states, order}, fit});
+      states += order;
+    }
+    ss.A = Eigen::MatrixXd::Zero(states, states);
+    ss.B = Eigen::MatrixXd::Zero(states, n);
+    ss.C = Eigen::MatrixXd::Zero(n, states);
+    for (const auto& [blk, fit] : fits) {
+      ss.A.block(blk.offset, blk.offset, blk.order, blk.order) = fit->a;
+      ss.B.block(blk.offset, blk.col, blk.order, 1) = fit->b;
+      ss.C.block(blk.row, blk.offset, 1, blk.order) = fit->c.transpose();
+      ss.blocks.push_back(blk);
+    }
+    ss.min_scaled_dissipation = min_scaled_dissipation(ss, grid);
+    ss.dissipative = ss.min_scaled_dissipation >= -1e-3;
+    if (ss.dissipative) break;
+  }
+  return ss;
+}
+
+}  // namespace tdsim

@@ -1,0 +1,228 @@
+// tdsim's WAMIT reader: dimensionalisation (README, bemgen "Outputs": Ā = A/(ρL^k), B̄ = B/(ρωL^k),
+// C̄ = C/(ρgL^(k−1)), X̄ = X/(ρgL^m), k = 3 + rotations among i, j, m = 2 + rotation of i), the limits
+// PER = −1 / 0, interpolation, errors; and the real WAMIT output of the OC3 spar (../shared/data/oc3).
+// SI units throughout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "helpers.hpp"
+#include "meshes/error.hpp"
+#include "tdsim/hydro_database.hpp"
+
+namespace {
+
+using std::numbers::pi;
+
+void write(const std::filesystem::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+// Two modes, heave (translation) and a hinge (rotation), ULEN = 2, two periods, two headings.
+constexpr double kRho = 1000.0, kG = 9.81, kL = 2.0;
+const std::string kSidecar =
+    "ulen: 2\ndensity: 1000\ngravity: 9.81\ndepth: inf\n"
+    "modes:\n  - {name: heave, type: translation}\n  - {name: wec_ry, type: rotation}\n"
+    "components:\n  - {name: float, volume: 183.0, cob: [20.0, 0.0, -1.18]}\n"
+    "static_buoyancy: [1.8e6, -3.6e7]\n";
+const std::string kDotOne =
+    " -1.0 1 1  3.0\n -1.0 2 2  5.0\n -1.0 1 2  0.5\n -1.0 2 1  0.5\n"
+    "  0.0 1 1  2.0\n  0.0 2 2  4.0\n  0.0 1 2  0.25\n  0.0 2 1  0.25\n"
+    " 10.0 1 1  2.8 0.1\n 10.0 2 2  4.8 0.2\n 10.0 1 2  0.4 0.05\n 10.0 2 1  0.4 0.05\n"
+    "  5.0 1 1  2.4 0.3\n  5.0 2 2  4.4 0.6\n  5.0 1 2  0.3 0.15\n  5.0 2 1  0.3 0.15\n";
+const std::string kDotThree =
+    " 10.0  0.0 1 1.0 0.0 1.0 0.0\n 10.0  0.0 2 2.0 90.0 0.0 2.0\n"
+    " 10.0 90.0 1 3.0 0.0 3.0 0.0\n 10.0 90.0 2 4.0 90.0 0.0 4.0\n"
+    "  5.0  0.0 1 5.0 0.0 5.0 0.0\n  5.0  0.0 2 6.0 90.0 0.0 6.0\n"
+    "  5.0 90.0 1 7.0 0.0 7.0 0.0\n  5.0 90.0 2 8.0 90.0 0.0 8.0\n";
+const std::string kDotHst = "1 1 10.0\n1 2 1.0\n2 1 1.0\n2 2 20.0\n";
+
+std::filesystem::path synthetic(const std::string& name, const std::string& one = kDotOne,
+                                const std::string& three = kDotThree, const std::string& hst = kDotHst,
+                                const std::string& sidecar = kSidecar) {
+  const auto dir = test::scratch_dir("tdsim-" + name);
+  write(dir / "db.1", one);
+  write(dir / "db.3", three);
+  write(dir / "db.hst", hst);
+  if (!sidecar.empty()) write(dir / "db.yaml", sidecar);
+  return dir / "db";
+}
+
+const meshes::Water kWater{std::numeric_limits<double>::infinity(), kRho, kG};
+
+TEST(HydroDatabase, DimensionalisesTranslationsAndRotationsWithUlen) {
+  const auto db = tdsim::read_wamit(synthetic("units"), kWater);
+  ASSERT_EQ(db.mode_count(), 2);
+  EXPECT_TRUE(db.has_sidecar);
+  EXPECT_EQ(db.modes[1].name, "wec_ry");
+  EXPECT_TRUE(db.modes[1].rotation);
+  EXPECT_DOUBLE_EQ(db.ulen, 2.0);
+  // ascending ω: PER 10 s first
+  ASSERT_EQ(db.omega.size(), 2);
+  const double w = 2 * pi / 10.0;
+  EXPECT_DOUBLE_EQ(db.omega(0), w);
+  EXPECT_DOUBLE_EQ(db.omega(1), 2 * pi / 5.0);
+  // k = 3, 4, 5 for heave-heave, heave-hinge, hinge-hinge
+  EXPECT_NEAR(db.added_mass[0](0, 0), 2.8 * kRho * std::pow(kL, 3), 1e-9);
+  EXPECT_NEAR(db.added_mass[0](0, 1), 0.4 * kRho * std::pow(kL, 4), 1e-9);
+  EXPECT_NEAR(db.added_mass[0](1, 1), 4.8 * kRho * std::pow(kL, 5), 1e-9);
+  EXPECT_NEAR(db.damping[0](1, 1), 0.2 * kRho * w * std::pow(kL, 5), 1e-9);
+  EXPECT_NEAR(db.damping[0](1, 0), 0.05 * kRho * w * std::pow(kL, 4), 1e-9);
+  // C: L^(k−1)
+  EXPECT_NEAR(db.hydrostatic_stiffness(0, 0), 10.0 * kRho * kG * std::pow(kL, 2), 1e-9);
+  EXPECT_NEAR(db.hydrostatic_stiffness(0, 1), 1.0 * kRho * kG * std::pow(kL, 3), 1e-9);
+  EXPECT_NEAR(db.hydrostatic_stiffness(1, 1), 20.0 * kRho * kG * std::pow(kL, 4), 1e-9);
+  // X: L^2 for a translation, L^3 for a rotation; Re and Im columns
+  ASSERT_EQ(db.headings_deg.size(), 2);
+  EXPECT_NEAR(db.excitation[0](0, 1).real(), 3.0 * kRho * kG * kL * kL, 1e-9);
+  EXPECT_NEAR(db.excitation[0](1, 0).imag(), 2.0 * kRho * kG * std::pow(kL, 3), 1e-9);
+  EXPECT_EQ(db.static_buoyancy.size(), 2);
+  EXPECT_DOUBLE_EQ(db.static_buoyancy(1), -3.6e7);
+  ASSERT_EQ(db.components.size(), 1u);
+  EXPECT_DOUBLE_EQ(db.components[0].cob.z(), -1.18);
+}
+
+TEST(HydroDatabase, ReadsBothLimits) {
+  const auto db = tdsim::read_wamit(synthetic("limits"), kWater);
+  ASSERT_TRUE(db.added_mass_zero.has_value());
+  EXPECT_NEAR((*db.added_mass_zero)(1, 1), 5.0 * kRho * std::pow(kL, 5), 1e-9);
+  EXPECT_FALSE(db.added_mass_infinite_extrapolated);
+  EXPECT_NEAR(db.added_mass_infinite(0, 1), 0.25 * kRho * std::pow(kL, 4), 1e-9);
+}
+
+TEST(HydroDatabase, InterpolatesInFrequencyAndHeading) {
+  const auto db = tdsim::read_wamit(synthetic("interpolation"), kWater);
+  const double w0 = db.omega(0), w1 = db.omega(1), mid = 0.75 * w0 + 0.25 * w1;
+  EXPECT_NEAR(db.added_mass_at(mid)(0, 0), (0.75 * 2.8 + 0.25 * 2.4) * kRho * 8.0, 1e-9);
+  EXPECT_NEAR(db.damping_at(mid)(0, 0), 0.75 * db.damping[0](0, 0) + 0.25 * db.damping[1](0, 0), 1e-9);
+  // below the range: from A(0) and from B(0) = 0
+  EXPECT_NEAR(db.added_mass_at(0.5 * w0)(0, 0), 0.5 * (3.0 + 2.8) * kRho * 8.0, 1e-9);
+  EXPECT_NEAR(db.damping_at(0.5 * w0)(0, 0), 0.5 * db.damping[0](0, 0), 1e-9);
+  // above: towards A∞ as (ω_max/ω)²
+  EXPECT_NEAR(db.added_mass_at(2 * w1)(0, 0), (2.0 + 0.25 * (2.4 - 2.0)) * kRho * 8.0, 1e-9);
+  // heading 30° of [0, 90], halfway in ω: bilinear in (Re, Im)
+  const Eigen::VectorXcd x = db.excitation_at(0.5 * (w0 + w1), 30.0);
+  EXPECT_NEAR(x(0).real(), 0.5 * ((2 * 1.0 + 3.0) / 3 + (2 * 5.0 + 7.0) / 3) * kRho * kG * 4.0, 1e-6);
+  EXPECT_NEAR(x(1).imag(), 0.5 * ((2 * 2.0 + 4.0) / 3 + (2 * 6.0 + 8.0) / 3) * kRho * kG * 8.0, 1e-6);
+  EXPECT_THROW(db.excitation_at(w0, 120.0), meshes::InputError);  // [0, 90] does not wrap
+}
+
+TEST(HydroDatabase, HeadingsSpanning360DegreesArePeriodic) {
+  const std::string three =
+      " 10.0 -180.0 1 1.0 0.0 1.0 0.0\n 10.0 0.0 1 3.0 0.0 3.0 0.0\n 10.0 180.0 1 1.0 0.0 1.0 0.0\n"
+      "  5.0 -180.0 1 1.0 0.0 1.0 0.0\n  5.0 0.0 1 3.0 0.0 3.0 0.0\n  5.0 180.0 1 1.0 0.0 1.0 0.0\n";
+  const auto db = tdsim::read_wamit(synthetic("periodic", kDotOne, three), kWater);
+  const double w = db.omega(0);
+  EXPECT_NEAR(std::abs(db.excitation_at(w, 270.0)(0) - db.excitation_at(w, -90.0)(0)), 0.0, 1e-9);
+  EXPECT_NEAR(db.excitation_at(w, 450.0)(0).real(), 2.0 * kRho * kG * 4.0, 1e-9);
+}
+
+std::string error_of(const std::filesystem::path& prefix, const meshes::Water& water = kWater) {
+  try {
+    tdsim::read_wamit(prefix, water);
+  } catch (const meshes::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(HydroDatabase, BadFilesAreOneSentenceNamingFileAndLine) {
+  std::string one = kDotOne;
+  one.replace(one.find(" 10.0 2 2  4.8 0.2"), 18, " 10.0 2 2  NaN 0.2");
+  EXPECT_NE(error_of(synthetic("nan", one)).find("db.1:10: non-finite number 'NaN'"), std::string::npos)
+      << error_of(synthetic("nan", one));
+  EXPECT_NE(error_of(synthetic("garbled", kDotOne + " 5.0 1 x 2.0 1.0\n")).find("db.1:17: expected 'PER I J A [B]'"),
+            std::string::npos);
+  EXPECT_NE(error_of(synthetic("beyond", kDotOne, kDotThree + " 5.0 0.0 3 1.0 0.0 1.0 0.0\n"))
+                .find("db.3:9: mode index 3 beyond the 2 modes"),
+            std::string::npos);
+  EXPECT_NE(error_of(synthetic("periods", kDotOne, kDotThree + " 7.0 0.0 1 1.0 0.0 1.0 0.0\n"))
+                .find("db.3:9: period 7 s is not among the periods"),
+            std::string::npos);
+  EXPECT_NE(error_of(synthetic("missing", kDotOne, kDotThree.substr(0, kDotThree.size() / 2)))
+                .find("no exciting force at the period 5 s"),
+            std::string::npos);
+  EXPECT_NE(error_of(synthetic("density"), {std::numeric_limits<double>::infinity(), 1025.0, kG})
+                .find("computed with density = 1000 but the water has density = 1025"),
+            std::string::npos);
+  const auto no_hst = synthetic("no-hst");
+  std::filesystem::remove(no_hst.string() + ".hst");
+  EXPECT_THROW(tdsim::read_wamit(no_hst, kWater), meshes::IoError);
+  EXPECT_NE(error_of(synthetic("no-sidecar", kDotOne, kDotThree, kDotHst, "")).find("6 rigid modes per body"),
+            std::string::npos);
+}
+
+// Real WAMIT output of the OC3 spar (../shared/data/oc3; ULEN = 1), with OC3's water (ρ = 1025,
+// g = 9.80665: HydroDyn/SeaState decks in ../shared/data/oc3/openfast-inputs).
+const meshes::Water kSea{320.0, 1025.0, 9.80665};
+
+std::filesystem::path spar() { return test::shared_data() / "oc3" / "Spar"; }
+
+TEST(HydroDatabaseOc3, ReadsTheRealWamitFiles) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  const auto db = tdsim::read_wamit(spar(), kSea);
+  ASSERT_EQ(db.mode_count(), 6);
+  EXPECT_FALSE(db.has_sidecar);
+  EXPECT_EQ(db.modes[4].name, "pitch");
+  EXPECT_TRUE(db.modes[4].rotation);
+  EXPECT_FALSE(db.modes[2].rotation);
+  ASSERT_EQ(db.omega.size(), 100);
+  EXPECT_EQ(db.headings_deg.size(), 37);
+  EXPECT_TRUE(std::isinf(db.depth));
+  const double rho = 1025.0, rho_g = 1025.0 * 9.80665;
+  // WAMIT output, ../shared/data/oc3: Spar.1 "0.125664E+03 1 1 7.788917E+03 8.205935E-02", "0.628319E+01 1 5
+  // -4.710506E+05 -3.165253E+03", "0.000000E+00 5 5 3.701091E+07"; Spar.hst "3 3 3.312247E+01";
+  // Spar.3 "0.628319E+01 0.000000E+00 1 ... 1.079915E+01 9.970038E+01".
+  const double w0 = 2 * pi / 125.664, w1 = 2 * pi / 6.28319;
+  EXPECT_NEAR(db.omega(0), w0, 1e-5);
+  EXPECT_NEAR(db.added_mass[0](0, 0), 7.788917e3 * rho, 1e-6);
+  EXPECT_NEAR(db.damping[0](0, 0), 8.205935e-2 * rho * db.omega(0), 1e-9);
+  const auto k1 = Eigen::Index(std::lround(w1 / 0.05)) - 1;
+  EXPECT_NEAR(db.omega(k1), w1, 1e-5);
+  EXPECT_NEAR(db.added_mass[k1](0, 4), -4.710506e5 * rho, 1e-3);
+  EXPECT_NEAR(db.damping[k1](0, 4), -3.165253e3 * rho * db.omega(k1), 1e-3);
+  EXPECT_NEAR(db.added_mass_infinite(4, 4), 3.701091e7 * rho, 1.0);
+  EXPECT_FALSE(db.added_mass_infinite_extrapolated);
+  EXPECT_NEAR(db.hydrostatic_stiffness(2, 2), 3.312247e1 * rho_g, 1e-6);
+  const Eigen::Index heading0 = 18;
+  EXPECT_DOUBLE_EQ(db.headings_deg(heading0), 0.0);
+  EXPECT_NEAR(db.excitation[k1](0, heading0).real(), 1.079915e1 * rho_g, 1e-6);
+  EXPECT_NEAR(db.excitation[k1](0, heading0).imag(), 9.970038e1 * rho_g, 1e-6);
+  // A and B symmetric, relative to √(M_ii M_jj) (the scale of entry ij; WAMIT's own asymmetry grows
+  // at high frequency: 5 % in B15 at 5 rad/s, so the check covers ω ≤ 3 rad/s)
+  for (std::size_t k = 0; k < db.added_mass.size(); ++k) {
+    if (db.omega(Eigen::Index(k)) > 3.0) continue;
+    for (const auto* m : {&db.added_mass[k], &db.damping[k]}) {
+      for (Eigen::Index i = 0; i < 5; ++i) {
+        for (Eigen::Index j = 0; j < 5; ++j) {
+          EXPECT_LE(std::abs((*m)(i, j) - (*m)(j, i)), 2e-3 * std::sqrt(std::abs((*m)(i, i) * (*m)(j, j))))
+              << "ω = " << db.omega(Eigen::Index(k)) << ", " << i + 1 << "," << j + 1;
+        }
+      }
+    }
+  }
+}
+
+TEST(HydroDatabaseOc3, ExtrapolatedInfiniteFrequencyAddedMassMatchesPerZero) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  // Spar.1 without its PER = 0 lines: A∞ from Ogilvie's relation must give what WAMIT computed directly.
+  const auto dir = test::scratch_dir("tdsim-spar-no-inf");
+  std::ifstream in(spar().string() + ".1");
+  std::ofstream out(dir / "Spar.1");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("  0.000000E+00", 0) != 0) out << line << "\n";
+  }
+  out.close();
+  std::filesystem::copy_file(spar().string() + ".3", dir / "Spar.3");
+  std::filesystem::copy_file(spar().string() + ".hst", dir / "Spar.hst");
+  const auto extrapolated = tdsim::read_wamit(dir / "Spar", kSea);
+  const auto direct = tdsim::read_wamit(spar(), kSea);
+  EXPECT_TRUE(extrapolated.added_mass_infinite_extrapolated);
+  for (auto [i, j] : {std::pair{0, 0}, {2, 2}, {4, 4}, {0, 4}}) {
+    EXPECT_LE(test::relative_error(extrapolated.added_mass_infinite(i, j), direct.added_mass_infinite(i, j)), 0.005)
+        << i + 1 << "," << j + 1 << ": " << extrapolated.added_mass_infinite(i, j) << " vs "
+        << direct.added_mass_infinite(i, j);
+  }
+}
+
+}  // namespace

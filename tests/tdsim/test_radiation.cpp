@@ -1,0 +1,222 @@
+// Radiation memory: retardation functions against a closed-form cosine transform and against the
+// real WAMIT output of the OC3 spar (../shared/data/oc3) transformed back; the state-space fit against
+// K(t); convolution against state-space and against the frequency-domain coefficients B(ω), A(ω).
+// SI units: t in s, ω in rad/s, forces in N and N m.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <numbers>
+
+#include "helpers.hpp"
+#include "tdsim/hydro_database.hpp"
+#include "tdsim/radiation.hpp"
+
+namespace {
+
+using std::numbers::pi;
+
+// B(ω) = b ω²/(1+ω²)². With ∫₀^∞ cos ωt/(1+ω²) dω = (π/2) e^{−t} and ∫₀^∞ cos ωt/(1+ω²)² dω =
+// (π/4)(1+t) e^{−t} (Gradshteyn & Ryzhik 3.723.2, 3.729.1 with n = 2): K(t) = (b/2)(1 − t) e^{−t};
+// its transform ∫₀^∞ K e^{−iωt} dt = (b/2) iω/(1+iω)², so A(ω) − A∞ = (b/2)(1 − ω²)/(1+ω²)².
+constexpr double kB = 1000.0, kAInf = 100.0;
+double analytic_k(double t) { return 0.5 * kB * (1.0 - t) * std::exp(-t); }
+double analytic_a_minus_a_inf(double w) { return 0.5 * kB * (1.0 - w * w) / std::pow(1.0 + w * w, 2); }
+
+tdsim::HydroDatabase analytic_database() {
+  tdsim::HydroDatabase db;
+  db.modes = {{"heave", false}};
+  const int count = 1000;  // ω = 0.02 .. 20 rad/s
+  db.omega = Eigen::VectorXd::LinSpaced(count, 0.02, 20.0);
+  for (int k = 0; k < count; ++k) {
+    const double w = db.omega(k);
+    db.damping.push_back(Eigen::MatrixXd::Constant(1, 1, kB * w * w / std::pow(1.0 + w * w, 2)));
+    db.added_mass.push_back(Eigen::MatrixXd::Constant(1, 1, kAInf + analytic_a_minus_a_inf(w)));
+  }
+  db.added_mass_infinite = Eigen::MatrixXd::Constant(1, 1, kAInf);
+  return db;
+}
+
+TEST(Retardation, ClosedFormTransformPair) {
+  const auto db = analytic_database();
+  const auto k = tdsim::retardation_functions(db, {0.05, 30.0});
+  ASSERT_EQ(k.values.size(), 601u);
+  double worst = 0.0;
+  for (std::size_t s = 0; s < k.values.size(); ++s) {
+    worst = std::max(worst, std::abs(k.values[s](0, 0) - analytic_k(k.dt * double(s))));
+  }
+  EXPECT_LE(worst, 2e-3 * analytic_k(0.0));  // the data stop at 20 rad/s; the tail carries the rest
+  // Back to A(ω) − A∞ and B(ω), and A∞ from Ogilvie's relation.
+  for (double w : {0.1, 0.5, 1.0, 2.0, 5.0}) {
+    EXPECT_NEAR(tdsim::added_mass_from_retardation(k, w, db.added_mass_infinite)(0, 0) - kAInf,
+                analytic_a_minus_a_inf(w), 2e-3 * 0.5 * kB)
+        << w;
+    EXPECT_NEAR(tdsim::damping_from_retardation(k, w)(0, 0), db.damping_at(w)(0, 0), 2e-3 * 0.25 * kB) << w;
+  }
+  EXPECT_NEAR(tdsim::infinite_frequency_added_mass(db, k)(0, 0), kAInf, 1e-3 * 0.5 * kB);
+}
+
+TEST(StateSpace, ClosedFormKernelIsOrderTwo) {
+  // K = (b/2)(1 − t) e^{−t} is the impulse response of (b/2) s/(s+1)²: a double pole at −1.
+  const auto k = tdsim::retardation_functions(analytic_database(), {0.05, 30.0});
+  const auto ss = tdsim::fit_state_space(k, {0.01, 12});
+  EXPECT_LE(ss.max_relative_rms_error, 0.01);
+  EXPECT_LE(ss.entry_order[0], 3);
+  EXPECT_TRUE(ss.dissipative);
+  for (double w : {0.2, 1.0, 3.0}) {
+    const std::complex<double> iw(0.0, w), exact = 0.5 * kB * iw / ((1.0 + iw) * (1.0 + iw));
+    EXPECT_LE(std::abs(ss.transfer(w)(0, 0) - exact), 0.02 * 0.5 * kB) << w;
+  }
+}
+
+// OC3 spar: real WAMIT output (../shared/data/oc3), ρ = 1025 kg/m³, g = 9.80665 m/s².
+const meshes::Water kSea{320.0, 1025.0, 9.80665};
+
+struct Spar {
+  tdsim::HydroDatabase db;
+  tdsim::RetardationFunctions k;
+};
+const Spar& spar() {
+  static const Spar s = [] {
+    auto db = tdsim::read_wamit(test::shared_data() / "oc3" / "Spar", kSea);
+    auto k = tdsim::retardation_functions(db, {0.05, 60.0});
+    return Spar{std::move(db), std::move(k)};
+  }();
+  return s;
+}
+
+const std::vector<std::pair<int, int>> kAcceptanceEntries = {{0, 0}, {2, 2}, {4, 4}, {0, 4}};
+
+TEST(RetardationOc3, TransformsBackToWamitDampingAndAddedMass) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  const auto& [db, k] = spar();
+  for (auto [i, j] : kAcceptanceEntries) {
+    double b_peak = 0.0, a_peak = 0.0, b_error = 0.0, a_error = 0.0;
+    for (Eigen::Index s = 0; s < db.omega.size(); ++s) {
+      const double w = db.omega(s);
+      if (w < 0.1 - 1e-6 || w > 3.0 + 1e-6) continue;
+      const double b = db.damping[s](i, j), a = db.added_mass[s](i, j) - db.added_mass_infinite(i, j);
+      b_peak = std::max(b_peak, std::abs(b));
+      a_peak = std::max(a_peak, std::abs(a));
+      b_error = std::max(b_error, std::abs(tdsim::damping_from_retardation(k, w)(i, j) - b));
+      a_error = std::max(a_error, std::abs(tdsim::added_mass_from_retardation(k, w, db.added_mass_infinite)(i, j) -
+                                           db.added_mass[s](i, j)));
+    }
+    EXPECT_LE(b_error, 0.02 * b_peak) << "B" << i + 1 << j + 1;
+    EXPECT_LE(a_error, 0.02 * a_peak) << "A" << i + 1 << j + 1;
+    RecordProperty(fmt::format("B{}{}_error", i + 1, j + 1), fmt::format("{:.4f}", b_error / b_peak));
+    RecordProperty(fmt::format("A{}{}_error", i + 1, j + 1), fmt::format("{:.4f}", a_error / a_peak));
+  }
+}
+
+TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  const auto& [db, k] = spar();
+  const auto ss = tdsim::fit_state_space(k, {});
+  EXPECT_LE(ss.max_relative_rms_error, 0.02);
+  for (auto [i, j] : kAcceptanceEntries) EXPECT_GT(ss.entry_order[std::size_t(i * 6 + j)], 0);
+  EXPECT_EQ(ss.entry_order[35], 0);  // yaw: WAMIT's B66 is 1e-17, nothing to fit
+  EXPECT_EQ(ss.entry_order[2], 0);   // surge-heave: absent from Spar.1
+  const Eigen::VectorXcd poles = ss.A.eigenvalues();
+  EXPECT_LT(poles.real().maxCoeff(), 0.0);
+  EXPECT_TRUE(ss.dissipative) << ss.min_scaled_dissipation;
+  std::cerr << "states " << ss.state_count() << " tol " << ss.tolerance << " rms " << ss.max_relative_rms_error << " H " << ss.max_relative_transfer_error << " diss " << ss.min_scaled_dissipation << "\n";
+  RecordProperty("states", ss.state_count());
+  RecordProperty("max_relative_rms_error", fmt::format("{:.4f}", ss.max_relative_rms_error));
+}
+
+/// Memory forces for q̇(t) (switched on at t = 0) at t_m = m dt, by convolution and by the state space
+/// (its ODE integrated by RK4 on sub-steps short enough for its fastest pole).
+struct MemoryForces {
+  std::vector<Eigen::VectorXd> convolution, state_space;
+};
+MemoryForces memory_forces(const tdsim::RetardationFunctions& k, const tdsim::StateSpaceRadiation& ss,
+                           const std::function<Eigen::VectorXd(double)>& velocity, int steps) {
+  MemoryForces out;
+  tdsim::ConvolutionRadiation convolution(k);
+  const double fastest = ss.A.eigenvalues().cwiseAbs().maxCoeff();
+  const int substeps = std::max(1, int(std::ceil(fastest * k.dt)));
+  const double h = k.dt / substeps;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.state_count());
+  for (int m = 0; m <= steps; ++m) {
+    const double t = k.dt * m;
+    convolution.push(velocity(t));
+    out.convolution.push_back(convolution.force(velocity(t)));
+    out.state_space.push_back(ss.force(x));
+    for (int s = 0; s < substeps; ++s) {
+      const double t0 = t + h * s;
+      const Eigen::VectorXd k1 = ss.derivative(x, velocity(t0)), k2 = ss.derivative(x + 0.5 * h * k1, velocity(t0 + h / 2)),
+                            k3 = ss.derivative(x + 0.5 * h * k2, velocity(t0 + h / 2)),
+                            k4 = ss.derivative(x + h * k3, velocity(t0 + h));
+      x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+  }
+  return out;
+}
+
+TEST(ConvolutionOc3, EqualsStateSpaceAndFrequencyDomainInSteadyState) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  const auto& [db, k] = spar();
+  const auto ss = tdsim::fit_state_space(k, {});
+  // Surge and pitch together, at a frequency of the database (≈ 0.6 rad/s, where B15 is large).
+  const Eigen::Index s = 11;
+  const double w = db.omega(s);
+  Eigen::VectorXd direction = Eigen::VectorXd::Zero(6);
+  direction << 1.0, 0.3, 0.5, 0.0, 0.02, 0.0;  // m/s, m/s, m/s, rad/s ...
+  auto velocity = [&](double t) -> Eigen::VectorXd { return direction * std::sin(w * t); };
+  const int steps = int(std::round(150.0 / k.dt));
+  const auto f = memory_forces(k, ss, velocity, steps);
+  // The frequency-domain memory force of the same motion, −(B q̇ + (A − A∞) q̈) with q̈ = ω cos ωt.
+  const Eigen::MatrixXd b = db.damping[s], a = db.added_mass[s] - db.added_mass_infinite;
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(6), conv_vs_ss = peak, conv_vs_fd = peak;
+  for (int m = int(90.0 / k.dt); m <= steps; ++m) {  // after the 60 s memory of K
+    const double t = k.dt * m;
+    const Eigen::VectorXd fd = -(b * velocity(t) + a * direction * w * std::cos(w * t));
+    peak = peak.cwiseMax(fd.cwiseAbs());
+    conv_vs_ss = conv_vs_ss.cwiseMax((f.convolution[m] - f.state_space[m]).cwiseAbs());
+    conv_vs_fd = conv_vs_fd.cwiseMax((f.convolution[m] - fd).cwiseAbs());
+  }
+  for (int i : {0, 1, 2, 3, 4}) {
+    EXPECT_LE(conv_vs_fd(i), 0.02 * peak(i)) << "dof " << i + 1 << ": convolution vs B(ω), A(ω)";
+    EXPECT_LE(conv_vs_ss(i), 0.02 * peak(i)) << "dof " << i + 1 << ": convolution vs state space";
+  }
+}
+
+TEST(ConvolutionOc3, EqualsStateSpaceForARamp) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data absent";
+  const auto& [db, k] = spar();
+  const auto ss = tdsim::fit_state_space(k, {});
+  // q̇ ramps up over 10 s to a constant heave + pitch velocity: the memory force tends to −∫K dt q̇ = −B(0) q̇ = 0.
+  Eigen::VectorXd direction = Eigen::VectorXd::Zero(6);
+  direction << 0.5, 0.0, 0.4, 0.0, 0.01, 0.0;
+  auto velocity = [&](double t) -> Eigen::VectorXd { return direction * std::min(t / 10.0, 1.0); };
+  const int steps = int(std::round(80.0 / k.dt));
+  const auto f = memory_forces(k, ss, velocity, steps);
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(6), difference = peak;
+  for (int m = 0; m <= steps; ++m) {
+    peak = peak.cwiseMax(f.convolution[m].cwiseAbs());
+    difference = difference.cwiseMax((f.convolution[m] - f.state_space[m]).cwiseAbs());
+  }
+  for (int i : {0, 2, 4}) EXPECT_LE(difference(i), 0.02 * peak(i)) << "dof " << i + 1;
+}
+
+TEST(Convolution, TrapezoidOverTheWindowAndTheReplacedEndPoint) {
+  // K constant over 1 s: μ(t) = ∫ q̇ over the last second, exactly for a linear q̇ (trapezoid rule).
+  tdsim::RetardationFunctions k{0.1, std::vector<Eigen::MatrixXd>(11, Eigen::MatrixXd::Constant(1, 1, 2.0))};
+  tdsim::ConvolutionRadiation c(k);
+  const Eigen::VectorXd unit = Eigen::VectorXd::Ones(1);
+  c.push(unit * 0.0);
+  EXPECT_EQ(c.force(unit)(0), 0.0);  // no interval yet
+  for (int m = 1; m <= 30; ++m) c.push(unit * (0.1 * m));  // q̇ = t
+  // t = 3 s: −2 ∫_2^3 τ dτ = −5; with q̇(3) replaced by 4: −2 (∫_2^{2.9} τ dτ + 0.05 (2.9 + 4)).
+  EXPECT_NEAR(c.force(unit * 3.0)(0), -5.0, 1e-12);
+  EXPECT_NEAR(c.force(unit * 4.0)(0), -2.0 * (0.5 * (2.9 * 2.9 - 4.0) + 0.05 * 6.9), 1e-12);
+  c.reset();
+  c.push(unit);
+  EXPECT_EQ(c.force(unit)(0), 0.0);
+}
+
+}  // namespace
