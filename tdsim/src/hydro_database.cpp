@@ -35,14 +35,16 @@ std::vector<Line> read_numbers(const std::filesystem::path& path, const std::str
     std::istringstream words(text);
     std::vector<double> values;
     for (std::string word; words >> word;) {
-      std::replace_if(word.begin(), word.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
+      std::replace_if(
+          word.begin(), word.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
       char* end = nullptr;
       const double value = std::strtod(word.c_str(), &end);
       if (end != word.c_str() + word.size()) {
         throw InputError(fmt::format("{}:{}: expected '{}', got '{}'", path.string(), number, layout, text));
       }
       if (!std::isfinite(value)) {
-        throw InputError(fmt::format("{}:{}: non-finite number '{}' (expected '{}')", path.string(), number, word, layout));
+        throw InputError(
+            fmt::format("{}:{}: non-finite number '{}' (expected '{}')", path.string(), number, word, layout));
       }
       values.push_back(value);
     }
@@ -185,8 +187,8 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
       continue;
     }
     if (period < 0.0) {
-      throw InputError(
-          fmt::format("{}:{}: period {} s (expected > 0, or −1 for ω = 0, 0 for ω = ∞)", path1.string(), l.number, period));
+      throw InputError(fmt::format("{}:{}: period {} s (expected > 0, or −1 for ω = 0, 0 for ω = ∞)", path1.string(),
+                                   l.number, period));
     }
     if (l.values.size() != 5) {
       throw InputError(fmt::format("{}:{}: expected 'PER I J A B' at a finite period", path1.string(), l.number));
@@ -215,13 +217,14 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
     if (period <= 0.0) continue;  // ω = 0 and ω = ∞ are no wave frequencies
     const double omega = 2.0 * std::numbers::pi / period;
     if (!by_omega.contains(omega)) {
-      throw InputError(
-          fmt::format("{}:{}: period {} s is not among the periods of {}", path3.string(), l.number, period, path1.string()));
+      throw InputError(fmt::format("{}:{}: period {} s is not among the periods of {}", path3.string(), l.number,
+                                   period, path1.string()));
     }
     const int i = check_index(l.values[2], path3, l.number);
     auto [it, fresh] = forces[omega].try_emplace(l.values[1]);
     if (fresh) it->second = Eigen::VectorXcd::Zero(n);
-    it->second(i) = std::complex<double>(l.values[5], l.values[6]) * rho * g * std::pow(L, 2 + int(db.modes[i].rotation));
+    it->second(i) =
+        std::complex<double>(l.values[5], l.values[6]) * rho * g * std::pow(L, 2 + int(db.modes[i].rotation));
     first_line.try_emplace(omega, l.number);
   }
   for (const auto& [omega, ab] : by_omega) {
@@ -269,7 +272,9 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
 
 Eigen::MatrixXd HydroDatabase::added_mass_at(double w) const {
   const Eigen::Index last = omega.size() - 1;
-  if (w < omega(0)) return added_mass_zero ? Eigen::MatrixXd(*added_mass_zero + (added_mass[0] - *added_mass_zero) * (w / omega(0))) : added_mass[0];
+  if (w < omega(0))
+    return added_mass_zero ? Eigen::MatrixXd(*added_mass_zero + (added_mass[0] - *added_mass_zero) * (w / omega(0)))
+                           : added_mass[0];
   if (w > omega(last)) {
     const double decay = std::pow(omega(last) / w, 2);
     return added_mass_infinite + (added_mass[last] - added_mass_infinite) * decay;
@@ -284,7 +289,8 @@ Eigen::MatrixXd HydroDatabase::damping_at(double w) const {
   if (w <= 0.0) return Eigen::MatrixXd::Zero(mode_count(), mode_count());
   if (w < omega(0)) return damping[0] * (w / omega(0));
   if (w > omega(last)) {
-    return damping[last].cwiseProduct(damping_tail_exponents().unaryExpr([&](double p) { return std::pow(omega(last) / w, p); }));
+    return damping[last].cwiseProduct(
+        damping_tail_exponents().unaryExpr([&](double p) { return std::pow(omega(last) / w, p); }));
   }
   if (omega.size() == 1) return damping[0];
   const auto [k, f] = bracket(omega, w);
@@ -297,8 +303,8 @@ Eigen::VectorXcd HydroDatabase::excitation_at(double w, double heading) const {
   if (span >= 360.0 - 1e-9) {
     heading = headings_deg(0) + std::fmod(std::fmod(heading - headings_deg(0), 360.0) + 360.0, 360.0);
   } else if (heading < headings_deg(0) - 1e-9 || heading > headings_deg(nh - 1) + 1e-9) {
-    throw InputError(fmt::format("wave heading {} deg is outside the headings {} .. {} deg of the database '{}'", heading,
-                                 headings_deg(0), headings_deg(nh - 1), prefix.string()));
+    throw InputError(fmt::format("wave heading {} deg is outside the headings {} .. {} deg of the database '{}'",
+                                 heading, headings_deg(0), headings_deg(nh - 1), prefix.string()));
   }
   auto at_heading = [&](const Eigen::MatrixXcd& x) -> Eigen::VectorXcd {
     if (nh == 1) return x.col(0);

@@ -78,8 +78,8 @@ constexpr double kSmallPhase = 1e-6;
 
 RetardationFunctions retardation_functions(const HydroDatabase& db, const RetardationOptions& options) {
   if (!(options.dt > 0.0) || !(options.duration >= options.dt)) {
-    throw meshes::InputError(fmt::format("retardation functions need dt > 0 and a duration ≥ dt, got dt = {} s and {} s",
-                                         options.dt, options.duration));
+    throw meshes::InputError(fmt::format(
+        "retardation functions need dt > 0 and a duration ≥ dt, got dt = {} s and {} s", options.dt, options.duration));
   }
   const Eigen::Index n = db.mode_count(), m = db.omega.size();
   const double w_max = db.omega(m - 1);
@@ -138,14 +138,16 @@ Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const Ret
   int count = 0;
   for (Eigen::Index s = 0; s < m; ++s) {
     if (db.omega(s) < 0.5 * w_max && s != m - 1) continue;
-    sum += db.added_mass[s] - added_mass_from_retardation(k, db.omega(s), Eigen::MatrixXd::Zero(sum.rows(), sum.cols()));
+    sum +=
+        db.added_mass[s] - added_mass_from_retardation(k, db.omega(s), Eigen::MatrixXd::Zero(sum.rows(), sum.cols()));
     ++count;
   }
   return sum / double(count);
 }
 
 ConvolutionRadiation::ConvolutionRadiation(RetardationFunctions k) : k_(std::move(k)) {
-  if (k_.values.empty() || !(k_.dt > 0.0)) throw meshes::InputError("convolution radiation needs retardation functions");
+  if (k_.values.empty() || !(k_.dt > 0.0))
+    throw meshes::InputError("convolution radiation needs retardation functions");
   reset();
 }
 
@@ -181,8 +183,8 @@ Eigen::MatrixXcd StateSpaceRadiation::transfer(double omega) const {
   for (const auto& blk : blocks) {
     const Eigen::MatrixXcd shifted = iw * Eigen::MatrixXcd::Identity(blk.order, blk.order) -
                                      A.block(blk.offset, blk.offset, blk.order, blk.order).cast<std::complex<double>>();
-    const Eigen::VectorXcd solved = shifted.partialPivLu().solve(
-        B.block(blk.offset, blk.col, blk.order, 1).cast<std::complex<double>>());
+    const Eigen::VectorXcd solved =
+        shifted.partialPivLu().solve(B.block(blk.offset, blk.col, blk.order, 1).cast<std::complex<double>>());
     h(blk.row, blk.col) = (C.block(blk.row, blk.offset, 1, blk.order).cast<std::complex<double>>() * solved)(0);
   }
   return h;
@@ -214,7 +216,7 @@ struct EntryFit {
   std::vector<std::complex<double>> poles;  ///< one per block (Im ≥ 0)
   Eigen::MatrixXd a;
   Eigen::VectorXd b, c;
-  double rms_error = std::numeric_limits<double>::infinity();  ///< of K, relative to max |K|
+  double rms_error = std::numeric_limits<double>::infinity();       ///< of K, relative to max |K|
   double transfer_error = std::numeric_limits<double>::infinity();  ///< of H, relative to max |H|
 
   double error() const { return std::max(rms_error, transfer_error); }
@@ -288,11 +290,28 @@ EntryFit fit_residues(std::vector<std::complex<double>> poles, const EntryData& 
     }
   }
   fit.poles = std::move(poles);
-  fit.c = basis.colPivHouseholderQr().solve(data.samples);
-  fit.rms_error = std::sqrt((basis * fit.c - data.samples).squaredNorm() / double(count)) /
-                  data.samples.cwiseAbs().maxCoeff();
+  // Least squares under ∫₀^∞ K_fit dt = H_fit(0) = 0, i.e. B_fit(0) = 0 like B(0): c = N y with N an
+  // orthonormal basis of the complement of g, g_m = ∫₀^∞ (basis function m) dt.
+  Eigen::VectorXd g(order);
+  col = 0;
+  for (const auto& s : fit.poles) {
+    if (s.imag() == 0.0) {
+      g(col++) = -1.0 / s.real();
+    } else {
+      const double norm = std::norm(s);
+      g(col++) = s.imag() / norm;
+      g(col++) = -s.real() / norm;
+    }
+  }
+  if (order == 1) return fit;  // one real pole cannot integrate to zero
+  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(g).householderQ();
+  const Eigen::MatrixXd complement = q.rightCols(order - 1);
+  fit.c = complement * (basis * complement).colPivHouseholderQr().solve(data.samples);
+  fit.rms_error =
+      std::sqrt((basis * fit.c - data.samples).squaredNorm() / double(count)) / data.samples.cwiseAbs().maxCoeff();
   double worst = 0.0;
-  for (Eigen::Index g = 0; g < grid.size(); ++g) worst = std::max(worst, std::abs(fit.transfer(grid(g)) - data.transfer(g)));
+  for (Eigen::Index g = 0; g < grid.size(); ++g)
+    worst = std::max(worst, std::abs(fit.transfer(grid(g)) - data.transfer(g)));
   fit.transfer_error = worst / data.transfer.cwiseAbs().maxCoeff();
   return fit;
 }
@@ -326,7 +345,7 @@ class EntryFitter {
         by_order_.push_back(poles ? std::optional(fit_residues(std::move(*poles), data_, grid_, dt_)) : std::nullopt);
       }
       const auto& candidate = by_order_[std::size_t(order - 1)];
-      if (!candidate) continue;
+      if (!candidate || !std::isfinite(candidate->error())) continue;
       if (!best || candidate->error() < best->error()) best = &*candidate;
       if (best->error() <= options.tolerance) break;
     }

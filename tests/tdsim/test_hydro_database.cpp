@@ -2,6 +2,7 @@
 // C̄ = C/(ρgL^(k−1)), X̄ = X/(ρgL^m), k = 3 + rotations among i, j, m = 2 + rotation of i), the limits
 // PER = −1 / 0, interpolation, errors; and the real WAMIT output of the OC3 spar (../shared/data/oc3).
 // SI units throughout.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -222,6 +223,9 @@ TEST(HydroDatabaseOc3, ExtrapolatedInfiniteFrequencyAddedMassMatchesPerZero) {
     EXPECT_LE(test::relative_error(extrapolated.added_mass_infinite(i, j), direct.added_mass_infinite(i, j)), 0.005)
         << i + 1 << "," << j + 1 << ": " << extrapolated.added_mass_infinite(i, j) << " vs "
         << direct.added_mass_infinite(i, j);
+    RecordProperty(fmt::format("A{}{}_inf_error", i + 1, j + 1),
+                   fmt::format("{:.2e}", test::relative_error(extrapolated.added_mass_infinite(i, j),
+                                                              direct.added_mass_infinite(i, j))));
   }
 }
 

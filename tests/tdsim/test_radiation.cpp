@@ -123,7 +123,8 @@ TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
   const Eigen::VectorXcd poles = ss.A.eigenvalues();
   EXPECT_LT(poles.real().maxCoeff(), 0.0);
   EXPECT_TRUE(ss.dissipative) << ss.min_scaled_dissipation;
-  std::cerr << "states " << ss.state_count() << " tol " << ss.tolerance << " rms " << ss.max_relative_rms_error << " H " << ss.max_relative_transfer_error << " diss " << ss.min_scaled_dissipation << "\n";
+  EXPECT_LE(ss.max_relative_transfer_error, 0.02);
+  RecordProperty("tolerance_used", fmt::format("{}", ss.tolerance));
   RecordProperty("states", ss.state_count());
   RecordProperty("max_relative_rms_error", fmt::format("{:.4f}", ss.max_relative_rms_error));
 }
@@ -148,7 +149,8 @@ MemoryForces memory_forces(const tdsim::RetardationFunctions& k, const tdsim::St
     out.state_space.push_back(ss.force(x));
     for (int s = 0; s < substeps; ++s) {
       const double t0 = t + h * s;
-      const Eigen::VectorXd k1 = ss.derivative(x, velocity(t0)), k2 = ss.derivative(x + 0.5 * h * k1, velocity(t0 + h / 2)),
+      const Eigen::VectorXd k1 = ss.derivative(x, velocity(t0)),
+                            k2 = ss.derivative(x + 0.5 * h * k1, velocity(t0 + h / 2)),
                             k3 = ss.derivative(x + 0.5 * h * k2, velocity(t0 + h / 2)),
                             k4 = ss.derivative(x + h * k3, velocity(t0 + h));
       x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
@@ -209,7 +211,7 @@ TEST(Convolution, TrapezoidOverTheWindowAndTheReplacedEndPoint) {
   tdsim::ConvolutionRadiation c(k);
   const Eigen::VectorXd unit = Eigen::VectorXd::Ones(1);
   c.push(unit * 0.0);
-  EXPECT_EQ(c.force(unit)(0), 0.0);  // no interval yet
+  EXPECT_EQ(c.force(unit)(0), 0.0);                        // no interval yet
   for (int m = 1; m <= 30; ++m) c.push(unit * (0.1 * m));  // q̇ = t
   // t = 3 s: −2 ∫_2^3 τ dτ = −5; with q̇(3) replaced by 4: −2 (∫_2^{2.9} τ dτ + 0.05 (2.9 + 4)).
   EXPECT_NEAR(c.force(unit * 3.0)(0), -5.0, 1e-12);

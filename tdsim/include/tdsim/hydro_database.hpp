@@ -27,8 +27,8 @@ struct HydroDatabase {
   double density = 1025.0, gravity = 9.80665, ulen = 1.0;
   double depth = std::numeric_limits<double>::infinity();  ///< m; +inf when deep or unknown
   bool has_sidecar = false;
-  std::vector<HydroModeInfo> modes;  ///< WAMIT indices 1..n
-  Eigen::VectorXd omega;             ///< finite frequencies, rad/s, ascending, unique
+  std::vector<HydroModeInfo> modes;                  ///< WAMIT indices 1..n
+  Eigen::VectorXd omega;                             ///< finite frequencies, rad/s, ascending, unique
   std::vector<Eigen::MatrixXd> added_mass, damping;  ///< per omega, n×n
   std::optional<Eigen::MatrixXd> added_mass_zero;    ///< PER = −1 when present
   Eigen::MatrixXd added_mass_infinite;               ///< PER = 0, else extrapolated

@@ -64,8 +64,8 @@ class ConvolutionRadiation {
 /// State-space approximation, per matrix entry (i,j): ẋ = A x + B q̇_j, μ_ij = C x, assembled into one
 /// block system ẋ_r = A_r x_r + B_r q̇, F_rad,memory = −C_r x_r.
 struct StateSpaceRadiation {
-  Eigen::MatrixXd A, B, C;      ///< ns×ns (block diagonal), ns×n, n×ns
-  std::vector<int> entry_order;  ///< n*n, row-major (i*n + j), the order of each entry (0 = skipped)
+  Eigen::MatrixXd A, B, C;              ///< ns×ns (block diagonal), ns×n, n×ns
+  std::vector<int> entry_order;         ///< n*n, row-major (i*n + j), the order of each entry (0 = skipped)
   double max_relative_rms_error = 0.0;  ///< of the fitted K vs K, relative to each entry's max |K|
   /// of the fitted H(iω) vs K's transform, max over the check grid relative to each entry's max |H|
   double max_relative_transfer_error = 0.0;
