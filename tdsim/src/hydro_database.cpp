@@ -150,22 +150,26 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
   const auto lines3 = read_numbers(path3, "PER BETA I |X| phase Re Im", {7});
   const auto lines_hst = read_numbers(path_hst, "I J C", {3});
 
-  // The mode count: the highest index of .1; the other files may not go beyond it.
+  // The mode count: the highest index of .1 and .hst (WAMIT leaves vanishing entries out of .1 but
+  // writes every pair into .hst); .3 may not go beyond it.
   int n = 0;
   for (const auto& l : lines1) {
     n = std::max({n, mode_index(l.values[1], path1, l.number) + 1, mode_index(l.values[2], path1, l.number) + 1});
   }
   if (n == 0) throw InputError(fmt::format("{}: no added-mass entries", path1.string()));
+  for (const auto& l : lines_hst) {
+    n = std::max({n, mode_index(l.values[0], path_hst, l.number) + 1, mode_index(l.values[1], path_hst, l.number) + 1});
+  }
   auto check_index = [&](double field, const std::filesystem::path& path, int line) {
     const int index = mode_index(field, path, line);
     if (index >= n) {
-      throw InputError(fmt::format("{}:{}: mode index {} beyond the {} modes of {}", path.string(), line, index + 1, n,
-                                   path1.string()));
+      throw InputError(fmt::format("{}:{}: mode index {} beyond the {} modes of {} and {}", path.string(), line,
+                                   index + 1, n, path1.filename().string(), path_hst.filename().string()));
     }
     return index;
   };
   if (db.has_sidecar && int(db.modes.size()) != n) {
-    throw InputError(fmt::format("{}: {} modes, but the sidecar '{}' lists {}", path1.string(), n,
+    throw InputError(fmt::format("{}: {} modes in .1 and .hst, but the sidecar '{}' lists {}", path1.string(), n,
                                  with(prefix, ".yaml").string(), db.modes.size()));
   }
   if (!db.has_sidecar) default_modes(db, n, path1);
@@ -272,15 +276,14 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
 
 Eigen::MatrixXd HydroDatabase::added_mass_at(double w) const {
   const Eigen::Index last = omega.size() - 1;
-  if (w < omega(0))
-    return added_mass_zero ? Eigen::MatrixXd(*added_mass_zero + (added_mass[0] - *added_mass_zero) * (w / omega(0)))
-                           : added_mass[0];
-  if (w > omega(last)) {
-    const double decay = std::pow(omega(last) / w, 2);
-    return added_mass_infinite + (added_mass[last] - added_mass_infinite) * decay;
+  if (w < omega(0)) {
+    if (!added_mass_zero) return added_mass[0];
+    return *added_mass_zero + (added_mass[0] - *added_mass_zero) * (w / omega(0));
   }
+  if (w > omega(last))
+    return added_mass_infinite + (added_mass[last] - added_mass_infinite) * std::pow(omega(last) / w, 2);
+  if (last == 0) return added_mass[0];
   const auto [k, f] = bracket(omega, w);
-  if (omega.size() == 1) return added_mass[0];
   return (1.0 - f) * added_mass[k] + f * added_mass[k + 1];
 }
 

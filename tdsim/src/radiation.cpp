@@ -158,6 +158,10 @@ void ConvolutionRadiation::reset() {
 }
 
 void ConvolutionRadiation::push(const Eigen::VectorXd& velocity) {
+  if (velocity.size() != dof_count()) {
+    throw meshes::InputError(fmt::format("convolution radiation: {} velocities pushed, the database has {} modes",
+                                         velocity.size(), dof_count()));
+  }
   const long capacity = long(history_.cols()), steps = capacity - 1;
   const long m = pushes_++;  // the time index t_m = m dt of this sample
   history_.col(m % capacity) = velocity;

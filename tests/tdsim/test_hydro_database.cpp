@@ -118,6 +118,22 @@ TEST(HydroDatabase, HeadingsSpanning360DegreesArePeriodic) {
   EXPECT_NEAR(db.excitation_at(w, 450.0)(0).real(), 2.0 * kRho * kG * 4.0, 1e-9);
 }
 
+TEST(HydroDatabase, UlenArgumentWithoutSidecarAndAgainstOne) {
+  // Six rigid modes (WAMIT's own layout, no sidecar): surge-pitch is k = 4, pitch-pitch k = 5.
+  const auto prefix = synthetic("ulen-argument", " 0.0 1 5 2.0\n 0.0 5 5 3.0\n 10.0 1 5 1.5 0.5\n 10.0 5 5 2.5 0.7\n",
+                                " 10.0 0.0 5 1.0 0.0 1.0 0.0\n", "5 5 4.0\n6 6 0.0\n", "");
+  const auto db = tdsim::read_wamit(prefix, kWater, 3.0);
+  ASSERT_EQ(db.mode_count(), 6);
+  EXPECT_EQ(db.modes[4].name, "pitch");
+  EXPECT_NEAR(db.added_mass_infinite(0, 4), 2.0 * kRho * std::pow(3.0, 4), 1e-9);
+  EXPECT_NEAR(db.damping[0](4, 4), 0.7 * kRho * db.omega(0) * std::pow(3.0, 5), 1e-9);
+  EXPECT_NEAR(db.hydrostatic_stiffness(4, 4), 4.0 * kRho * kG * std::pow(3.0, 4), 1e-9);
+  EXPECT_NEAR(db.excitation[0](4, 0).real(), 1.0 * kRho * kG * std::pow(3.0, 3), 1e-9);
+  // With a sidecar, its ULEN (2) is the database's; another argument contradicts it.
+  EXPECT_THROW(tdsim::read_wamit(synthetic("ulen-conflict"), kWater, 3.0), meshes::InputError);
+  EXPECT_DOUBLE_EQ(tdsim::read_wamit(synthetic("ulen-agree"), kWater, 2.0).ulen, 2.0);
+}
+
 std::string error_of(const std::filesystem::path& prefix, const meshes::Water& water = kWater) {
   try {
     tdsim::read_wamit(prefix, water);
@@ -220,7 +236,7 @@ TEST(HydroDatabaseOc3, ExtrapolatedInfiniteFrequencyAddedMassMatchesPerZero) {
   const auto direct = tdsim::read_wamit(spar(), kSea);
   EXPECT_TRUE(extrapolated.added_mass_infinite_extrapolated);
   for (auto [i, j] : {std::pair{0, 0}, {2, 2}, {4, 4}, {0, 4}}) {
-    EXPECT_LE(test::relative_error(extrapolated.added_mass_infinite(i, j), direct.added_mass_infinite(i, j)), 0.005)
+    EXPECT_LE(test::relative_error(extrapolated.added_mass_infinite(i, j), direct.added_mass_infinite(i, j)), 5e-4)
         << i + 1 << "," << j + 1 << ": " << extrapolated.added_mass_infinite(i, j) << " vs "
         << direct.added_mass_infinite(i, j);
     RecordProperty(fmt::format("A{}{}_inf_error", i + 1, j + 1),
