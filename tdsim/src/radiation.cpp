@@ -83,8 +83,8 @@ RetardationFunctions retardation_functions(const HydroDatabase& db, const Retard
   }
   const Eigen::Index n = db.mode_count(), m = db.omega.size();
   const double w_max = db.omega(m - 1);
-  // Tail nodes: a geometric grid (ratio 1.05, linear-interpolation error < 0.1 % for p ≤ 8) up to
-  // 10⁴ ω_max, where even a p = 2 tail has given all but 10⁻⁴ of its integral.
+  // Tail nodes: a geometric grid (ratio 1.05: linear interpolation of ω^−p within p(p+1)/8·0.05², 0.2 %
+  // for p = 2) up to 10⁴ ω_max, where even a p = 2 tail has given all but 10⁻⁴ of its integral.
   std::vector<double> tail;
   for (double w = w_max * 1.05; w <= 1e4 * w_max; w *= 1.05) tail.push_back(w);
   const Eigen::Index nodes = 1 + m + Eigen::Index(tail.size());
@@ -148,11 +148,17 @@ Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const Ret
 ConvolutionRadiation::ConvolutionRadiation(RetardationFunctions k) : k_(std::move(k)) {
   if (k_.values.empty() || !(k_.dt > 0.0))
     throw meshes::InputError("convolution radiation needs retardation functions");
+  // Lags steps .. 1 side by side, so that one product with the window's velocities (oldest first)
+  // gives the whole sum.
+  const Eigen::Index n = dof_count(), steps = Eigen::Index(k_.values.size()) - 1;
+  kernel_.resize(n, n * steps);
+  for (Eigen::Index lag = 1; lag <= steps; ++lag)
+    kernel_.middleCols((steps - lag) * n, n) = k_.values[std::size_t(lag)];
   reset();
 }
 
 void ConvolutionRadiation::reset() {
-  history_ = Eigen::MatrixXd::Zero(dof_count(), Eigen::Index(k_.values.size()));
+  history_ = Eigen::MatrixXd::Zero(dof_count(), 2 * Eigen::Index(k_.values.size()));
   older_part_ = Eigen::VectorXd::Zero(dof_count());
   pushes_ = 0;
 }
@@ -162,16 +168,19 @@ void ConvolutionRadiation::push(const Eigen::VectorXd& velocity) {
     throw meshes::InputError(fmt::format("convolution radiation: {} velocities pushed, the database has {} modes",
                                          velocity.size(), dof_count()));
   }
-  const long capacity = long(history_.cols()), steps = capacity - 1;
+  const long window = long(k_.values.size()), steps = window - 1;
   const long m = pushes_++;  // the time index t_m = m dt of this sample
-  history_.col(m % capacity) = velocity;
-  // Trapezoid over the window [max(0, t_m − T), t_m]: its two end samples weigh dt/2.
-  older_part_.setZero();
-  const long lags = std::min(m, steps);
-  for (long lag = 1; lag <= lags; ++lag) {
-    const double weight = lag == lags ? 0.5 : 1.0;
-    older_part_.noalias() += weight * k_.values[std::size_t(lag)] * history_.col((m - lag) % capacity);
-  }
+  // Each sample is stored twice, window columns apart: the last `window` samples are then always
+  // contiguous, oldest first, in columns slot + 1 .. slot + window (samples before t = 0 are zero).
+  const long slot = m % window;
+  history_.col(slot) = velocity;
+  history_.col(slot + window) = velocity;
+  // Trapezoid over [max(0, t_m − T), t_m]: every lag 1 .. steps at weight dt, then half of it taken
+  // back from the oldest end sample (lag min(m, steps)); the newest end sample is added in force().
+  const Eigen::Map<const Eigen::VectorXd> older(history_.col(slot + 1).data(), dof_count() * steps);
+  older_part_.noalias() = kernel_ * older;
+  const long end = std::min(m, steps);
+  if (end > 0) older_part_.noalias() -= 0.5 * k_.values[std::size_t(end)] * history_.col((m - end) % window);
   older_part_ *= k_.dt;
 }
 

@@ -56,7 +56,8 @@ class ConvolutionRadiation {
 
  private:
   RetardationFunctions k_;
-  Eigen::MatrixXd history_;  ///< q̇ per column, a ring buffer of the last steps + 1 pushes
+  Eigen::MatrixXd kernel_;   ///< [K(steps) … K(1)], n × n·steps
+  Eigen::MatrixXd history_;  ///< q̇ per column, a ring buffer of the last steps + 1 pushes, stored twice
   long pushes_ = 0;
   Eigen::VectorXd older_part_;  ///< the trapezoid sum over every pushed sample but the last
 };
