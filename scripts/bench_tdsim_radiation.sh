@@ -7,4 +7,5 @@ cd "$(dirname "$0")/.."
 [ -d build ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j2 --target bench_tdsim_radiation >/dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-build/bin/bench_tdsim_radiation ../shared/data
+# One core, as the time-domain targets are stated (Eigen inherits OpenMP from bemgen).
+OMP_NUM_THREADS=1 build/bin/bench_tdsim_radiation ../shared/data
