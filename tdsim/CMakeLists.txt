@@ -10,3 +10,7 @@ target_link_libraries(tdsim PUBLIC bemgen PRIVATE project_options PkgConfig::FFT
 add_executable(tdsim_cli src/main.cpp)
 set_target_properties(tdsim_cli PROPERTIES OUTPUT_NAME tdsim)
 target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11)
+
+# Benchmark of the radiation memory (scripts/bench_tdsim_radiation.sh); not built by default.
+add_executable(bench_tdsim_radiation EXCLUDE_FROM_ALL bench/bench_radiation.cpp)
+target_link_libraries(bench_tdsim_radiation PRIVATE tdsim project_options)
