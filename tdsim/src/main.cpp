@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <cmath>
 #include <numbers>
 
@@ -197,6 +198,7 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Eigen::setNbThreads(1);  // the matrices of a step are small: threads only cost
   CLI::App app{"tdsim: time-domain simulation of a floating wind turbine with wave energy converters"};
   app.require_subcommand(1);
   Common common;

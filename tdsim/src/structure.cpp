@@ -48,7 +48,19 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
     }
     bodies_.push_back({comp.name, c, *comp.mass});
   }
-  for (const auto& a : attachments) bodies_.push_back({a.name, 0, a.mass});
+  // The attachments move with the platform: one rigid body with it (fewer Jacobians per step).
+  auto& platform = bodies_.front().mass;
+  for (const auto& a : attachments) {
+    const double total = platform.mass + a.mass.mass;
+    const Eigen::Vector3d cog = (platform.mass * platform.cog + a.mass.mass * a.mass.cog) / total;
+    const auto shifted = [&cog](const meshes::MassProperties& p) {  // parallel-axis theorem
+      const Eigen::Vector3d d = p.cog - cog;
+      return Eigen::Matrix3d(p.inertia + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+    };
+    platform.inertia = shifted(platform) + shifted(a.mass);
+    platform.mass = total;
+    platform.cog = cog;
+  }
 }
 
 Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {

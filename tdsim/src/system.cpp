@@ -29,11 +29,13 @@ class WaveExcitation final : public ForceModel {
   std::string name() const override { return "wave excitation"; }
   void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
                  Eigen::Ref<Eigen::VectorXd>) const override {
-    for (std::size_t j = 0; j < series_.size(); ++j) force[static_cast<Eigen::Index>(j)] += series_[j].at(s.t);
+    Eigen::VectorXd f(series_.count);
+    series_.at(s.t, f.data());
+    force += f;
   }
 
  private:
-  std::vector<WaveField::Series> series_;
+  WaveField::Responses series_;
 };
 
 /// F0 − C q (buoyancy; gravity is the structure's).
@@ -153,7 +155,7 @@ class MorisonDrag final : public ForceModel {
  public:
   MorisonDrag(const Structure& structure, const WaveField& waves, const std::vector<DragMember>& members,
               double density)
-      : structure_(structure) {
+      : reference_(structure.substructure().reference_point) {
     for (const auto& m : members) {
       const Eigen::Vector3d axis = m.bottom - m.top;
       for (int k = 0; k < m.strips; ++k) {
@@ -163,29 +165,39 @@ class MorisonDrag final : public ForceModel {
       }
     }
     if (!waves.still() && !strips_.empty()) {
-      wave_velocity_ =
-          waves.sample(3 * static_cast<int>(strips_.size()), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
-            for (std::size_t i = 0; i < strips_.size(); ++i) {
-              out.segment<3>(3 * static_cast<Eigen::Index>(i)) = waves.velocity_transfer(omega, strips_[i].centre);
-            }
-          });
+      wave_velocity_ = waves.sample(3 * static_cast<int>(strips_.size()),
+                                    [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
+                                      for (std::size_t i = 0; i < strips_.size(); ++i) {
+                                        out.segment<3>(3 * static_cast<Eigen::Index>(i)) =
+                                            waves.velocity_transfer(omega, strips_[i].centre);
+                                      }
+                                    });
     }
   }
   std::string name() const override { return "Morison drag"; }
   void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>&, Eigen::VectorXd& force,
                  Eigen::Ref<Eigen::VectorXd>) const override {
+    // The platform's rigid motion once: v(x) = ṫ + ω × R(x − r), ω = J_l(φ) φ̇; a force F at x adds
+    // F to the translations and J_lᵀ (arm × F) to the rotation-vector DOFs.
     const Eigen::Matrix3d rotation = rotation_matrix(s.q.segment<3>(3));
+    const Eigen::Matrix3d jl = left_jacobian(s.q.segment<3>(3));
+    const Eigen::Vector3d omega = jl * s.v.segment<3>(3);
+    std::vector<double> wave(wave_velocity_.values.empty() ? 0 : static_cast<std::size_t>(wave_velocity_.count), 0.0);
+    if (!wave.empty()) wave_velocity_.at(s.t, wave.data());
+    Eigen::Vector3d total_force = Eigen::Vector3d::Zero(), total_moment = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < strips_.size(); ++i) {
       const auto& strip = strips_[i];
-      const Jacobian j = structure_.jacobian(0, s.q, strip.centre);
-      Eigen::Vector3d relative = -j.topRows<3>() * s.v;
-      if (!wave_velocity_.empty()) {
-        for (int c = 0; c < 3; ++c) relative[c] += wave_velocity_[3 * i + static_cast<std::size_t>(c)].at(s.t);
-      }
+      const Eigen::Vector3d arm = rotation * (strip.centre - reference_);
+      Eigen::Vector3d relative = -(s.v.head<3>() + omega.cross(arm));
+      if (!wave.empty()) relative += Eigen::Vector3d(wave[3 * i], wave[3 * i + 1], wave[3 * i + 2]);
       const Eigen::Vector3d axis = rotation * strip.axis;
       const Eigen::Vector3d normal = relative - relative.dot(axis) * axis;
-      force.noalias() += j.topRows<3>().transpose() * (strip.coefficient * normal.norm() * normal);
+      const Eigen::Vector3d f = strip.coefficient * normal.norm() * normal;
+      total_force += f;
+      total_moment += arm.cross(f);
     }
+    force.head<3>() += total_force;
+    force.segment<3>(3) += jl.transpose() * total_moment;
   }
 
  private:
@@ -193,9 +205,9 @@ class MorisonDrag final : public ForceModel {
     Eigen::Vector3d centre, axis;
     double coefficient;  ///< ½ ρ C_d D L, kg/m
   };
-  const Structure& structure_;
+  Eigen::Vector3d reference_;
   std::vector<Strip> strips_;
-  std::vector<WaveField::Series> wave_velocity_;
+  WaveField::Responses wave_velocity_;
 };
 
 /// F0 of a database without a sidecar: the buoyancy ρ g V at the centre of buoyancy, on the 6 rigid
@@ -263,7 +275,7 @@ System::System(const ModelConfig& config)
                                        config.substructure.water.gravity);
   elevation_ = waves_->sample(1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
     out[0] = waves_->elevation_transfer(omega, 0.0, 0.0);
-  })[0];
+  });
 
   if (!waves_->still()) models_.push_back(std::make_unique<WaveExcitation>(*waves_, database_));
   Eigen::VectorXd f0 =

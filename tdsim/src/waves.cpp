@@ -157,47 +157,59 @@ double ramp_factor(double ramp, double t) {
 
 double WaveField::ramp(double t) const { return ramp_factor(ramp_, t); }
 
-double WaveField::Series::at(double t) const {
-  const auto n = static_cast<long>(values.size());
+void WaveField::Responses::at(double t, double* out) const {
+  const auto n = static_cast<long>(values.size()) / std::max(count, 1);
   const double s = t / step;
   const auto i = static_cast<long>(std::floor(s));
   const double u = s - static_cast<double>(i);
-  const auto v = [&](long k) { return values[static_cast<std::size_t>(((k % n) + n) % n)]; };
-  const double p0 = v(i - 1), p1 = v(i), p2 = v(i + 1), p3 = v(i + 2);
-  const double value =
-      p1 + 0.5 * u * (p2 - p0 + u * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + u * (3.0 * (p1 - p2) + p3 - p0)));
-  return ramp_factor(ramp, t) * value;
+  // Catmull-Rom weights of the samples i − 1 … i + 2.
+  const double w0 = 0.5 * u * (-1.0 + u * (2.0 - u)), w1 = 1.0 + 0.5 * u * u * (-5.0 + 3.0 * u);
+  const double w2 = 0.5 * u * (1.0 + u * (4.0 - 3.0 * u)), w3 = 0.5 * u * u * (u - 1.0);
+  const auto row = [&](long k) { return values.data() + (((k % n) + n) % n) * count; };
+  const double *p0 = row(i - 1), *p1 = row(i), *p2 = row(i + 1), *p3 = row(i + 2);
+  const double r = ramp_factor(ramp, t);
+  for (int k = 0; k < count; ++k) out[k] = r * (w0 * p0[k] + w1 * p1[k] + w2 * p2[k] + w3 * p3[k]);
 }
 
-std::vector<WaveField::Series> WaveField::sample(
-    int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
+double WaveField::Responses::at(double t, int response) const {
+  std::vector<double> all(static_cast<std::size_t>(count));
+  at(t, all.data());
+  return all[static_cast<std::size_t>(response)];
+}
+
+WaveField::Responses WaveField::sample(int count,
+                                       const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
   const double period = 2.0 * pi / delta_omega_;
   auto n = static_cast<long>(std::ceil(period / sample_step_));
   n = std::max(n, static_cast<long>(2 * amplitudes_.size() + 2));
   n += n % 2;
-  std::vector<Series> out(static_cast<std::size_t>(count));
-  for (auto& s : out) {
-    s.step = period / static_cast<double>(n);
-    s.ramp = ramp_;
-    s.values.assign(static_cast<std::size_t>(n), 0.0);
-  }
+  Responses out;
+  out.count = count;
+  out.step = period / static_cast<double>(n);
+  out.ramp = ramp_;
+  out.values.assign(static_cast<std::size_t>(n * count), 0.0);
   if (still() || count == 0) return out;
   const auto bins = static_cast<std::size_t>(n / 2 + 1);
-  std::vector<std::vector<std::complex<double>>> spectra(out.size(), std::vector<std::complex<double>>(bins, 0.0));
+  std::vector<std::vector<std::complex<double>>> spectra(static_cast<std::size_t>(count),
+                                                         std::vector<std::complex<double>>(bins, 0.0));
   Eigen::VectorXcd h(count);
   for (std::size_t k = 0; k < amplitudes_.size(); ++k) {
     if (amplitudes_[k] == 0.0) continue;
     transfer(static_cast<double>(k) * delta_omega_, h);
     // FFTW's c2r sums Y_0 + 2 Re Σ Y_k e^{+iω_k t}: Y_k = a_k H / 2 gives Re Σ a_k H e^{iω_k t}.
-    for (int r = 0; r < count; ++r)
+    for (int r = 0; r < count; ++r) {
       spectra[static_cast<std::size_t>(r)][k] = amplitudes_[k] * h[r] * (k == 0 ? 1.0 : 0.5);
+    }
   }
-  for (std::size_t r = 0; r < out.size(); ++r) {
-    spectra[r][0] = spectra[r][0].real();
-    fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(spectra[r].data()),
-                                          out[r].values.data(), FFTW_ESTIMATE);
+  std::vector<double> series(static_cast<std::size_t>(n));
+  for (int r = 0; r < count; ++r) {
+    auto& spectrum = spectra[static_cast<std::size_t>(r)];
+    spectrum[0] = spectrum[0].real();
+    fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(n), reinterpret_cast<fftw_complex*>(spectrum.data()),
+                                          series.data(), FFTW_ESTIMATE);
     fftw_execute(plan);
     fftw_destroy_plan(plan);
+    for (long i = 0; i < n; ++i) out.values[static_cast<std::size_t>(i * count + r)] = series[static_cast<std::size_t>(i)];
   }
   return out;
 }

@@ -41,11 +41,11 @@ TEST(Waves, RegularWaveIsAiry) {
   });
   const double phase_shift = k * (p.x() * std::cos(pi / 6) + p.y() * std::sin(pi / 6));
   for (double t : {0.0, 3.3, 17.1, 599.0}) {
-    EXPECT_NEAR(series[0].at(t), std::cos(omega * t), 1e-5);
+    EXPECT_NEAR(series.at(t, 0), std::cos(omega * t), 1e-5);
     const double u = omega * std::exp(k * p.z()) * std::cos(omega * t - phase_shift);
-    EXPECT_NEAR(series[1].at(t), u * std::cos(pi / 6), 1e-5);
-    EXPECT_NEAR(series[2].at(t), u * std::sin(pi / 6), 1e-5);
-    EXPECT_NEAR(series[3].at(t), -omega * std::exp(k * p.z()) * std::sin(omega * t - phase_shift), 1e-5);
+    EXPECT_NEAR(series.at(t, 1), u * std::cos(pi / 6), 1e-5);
+    EXPECT_NEAR(series.at(t, 2), u * std::sin(pi / 6), 1e-5);
+    EXPECT_NEAR(series.at(t, 3), -omega * std::exp(k * p.z()) * std::sin(omega * t - phase_shift), 1e-5);
   }
 }
 
@@ -71,13 +71,13 @@ TEST(Waves, JonswapSeaReproducesHsAndTp) {
   const double duration = 10800.0;
   const tdsim::WaveField field(w, duration, 0.0, INFINITY, g);
   const auto eta = field.sample(
-      1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); })[0];
+      1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); });
   double sum = 0.0, squares = 0.0;
   const double dt = 0.25;
   const auto n = static_cast<long>(duration / dt);
   std::vector<double> record;
   for (long i = 0; i < n; ++i) {
-    const double v = eta.at(i * dt);
+    const double v = eta.at(i * dt, 0);
     record.push_back(v);
     sum += v;
     squares += v * v;
@@ -113,9 +113,9 @@ TEST(Waves, ElevationRecordIsReproduced) {
   w.file = dir / "eta.txt";
   const tdsim::WaveField field(w, 200.0, 0.0, INFINITY, g);
   const auto eta = field.sample(
-      1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); })[0];
+      1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); });
   for (double t : {1.0, 50.025, 123.4}) {
-    EXPECT_NEAR(eta.at(t), 0.7 * std::cos(0.6 * t + 0.3) + 0.2 * std::sin(1.3 * t), 1e-3) << t;
+    EXPECT_NEAR(eta.at(t, 0), 0.7 * std::cos(0.6 * t + 0.3) + 0.2 * std::sin(1.3 * t), 1e-3) << t;
   }
   tdsim::Waves longer = w;
   EXPECT_THROW(tdsim::WaveField(longer, 500.0, 0.0, INFINITY, g), meshes::InputError);

@@ -68,7 +68,7 @@ class System {
   int dof_index(const std::string& name, const std::string& where) const;
   bool dof_is_rotation(int dof) const;
   int state_count() const { return state_count_; }
-  double wave_elevation(double t) const { return elevation_.at(t); }
+  double wave_elevation(double t) const { return elevation_.at(t, 0); }
 
   State initial_state() const;
   /// q̈ and ẋ at s.
@@ -90,7 +90,7 @@ class System {
   HydroDatabase database_;
   std::vector<std::string> dof_names_;
   std::unique_ptr<WaveField> waves_;
-  WaveField::Series elevation_;
+  WaveField::Responses elevation_;
   Eigen::MatrixXd hydro_mass_;  ///< A∞ (or A(ω_c)) on the DOFs
   std::unique_ptr<StateSpaceRadiation> state_space_;
   std::optional<RetardationFunctions> retardation_;

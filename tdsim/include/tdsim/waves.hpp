@@ -37,15 +37,18 @@ class WaveField {
   const std::vector<std::complex<double>>& amplitudes() const { return amplitudes_; }  ///< at ω_k = k Δω
   double ramp(double t) const;
 
-  /// A sampled response: Re Σ a_k H(ω_k) e^{iω_k t} × ramp(t), on [0, duration].
-  struct Series {
-    double at(double t) const;  ///< cubic (Catmull-Rom) interpolation, periodic, times the ramp
+  /// Sampled responses on one time grid: Re Σ a_k H_r(ω_k) e^{iω_k t} × ramp(t), t in [0, 2π/Δω),
+  /// stored sample-major so that all of them at one time cost one interpolation stencil.
+  struct Responses {
+    int count = 0;
     double step = 0.0, ramp = 0.0;
-    std::vector<double> values;
+    std::vector<double> values;  ///< values[i · count + r]: response r at t = i · step
+    /// Every response at t (cubic Catmull-Rom interpolation, periodic), times the ramp, into out[0..count).
+    void at(double t, double* out) const;
+    double at(double t, int response) const;
   };
   /// Samples `count` responses at once; `transfer(omega, out)` fills H_r(ω) for r < count.
-  std::vector<Series> sample(int count,
-                             const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const;
+  Responses sample(int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const;
 
   /// Undisturbed horizontal and vertical particle velocity per unit amplitude at (x, y, z ≤ 0).
   Eigen::Vector3cd velocity_transfer(double omega, const Eigen::Vector3d& point) const;
