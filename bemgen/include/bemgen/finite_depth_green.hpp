@@ -1,0 +1,66 @@
+// Free-surface Green function in water of finite depth h (seabed z = −h, free surface z = 0; time
+// dependence e^{iωt}, K = ω²/g, k₀ tanh k₀h = K). Units: m, 1/m. Normalised like the deep-water one,
+// G ~ 1/r near the source, with the field point x = (x, y, z) and the source ξ = (ξ, η, ζ):
+//   G = 1/r + 1/r₁ + 1/r₂ + W,   r₁ = |x − (ξ, η, −ζ)|,  r₂ = |x − (ξ, η, −2h − ζ)| (seabed image).
+// W, the part returned here, has two representations (John 1950; Wehausen & Laitone 1960 §13):
+// near (R < h/2): G − 1/r − 1/r₂ = PV∫₀^∞ (k + K) E(k) J₀(kR) / Δ(k) dk − iπ Res(k₀), with
+//   Δ(k) = k − K − (k + K) e^{−2kh},
+//   E(k) = e^{k(z+ζ)} + e^{−k(2h−z+ζ)} + e^{−k(2h+z−ζ)} + e^{−k(z+ζ+4h)};
+// its slowly decaying part (k + K) e^{k(z+ζ)} J₀/(k − K) is the deep-water integrand, whose PV
+// integral is 1/r₁ + Re of the deep-water wave term (green_function.hpp), so the rest decays like
+// e^{−k(2h − |z − ζ|)} and is integrated by a composite Gauss rule, each pole's residue subtracted
+// over a symmetric window (where PV∫ dk/(k − p) = 0);
+// far (R ≥ h/2): the eigenfunction series
+//   G = −π A E(k₀) [Y₀(k₀R) + i J₀(k₀R)] + 4 Σₙ Nₙ cos kₙ(z+h) cos kₙ(ζ+h) K₀(kₙR),
+//   A = (k₀ + K)/Δ'(k₀),  Nₙ = (kₙ² + K²)/(h(kₙ² + K²) − K),  kₙ tan kₙh = −K,
+// (A E(k₀)/2 = (k₀² − K²) cosh k₀(z+h) cosh k₀(ζ+h)/(h(k₀² − K²) + K), John's coefficient, written
+// without overflow). The imaginary part is −iπ A E(k₀) J₀(k₀R) in both.
+// ω = ∞ (K = ∞): φ = 0 on the free surface, G = 1/r − 1/r₁ + 1/r₂ + W with the integrand
+// −E(k) J₀/(1 + e^{−2kh}) and kₙ = (n − ½)π/h, Nₙ = 1/h. ω = 0 has no finite limit in finite depth
+// (G grows like (2/h) ln(1/k₀)), so it is not offered.
+#pragma once
+
+#include <vector>
+
+#include "bemgen/green_function.hpp"
+
+namespace bemgen {
+
+/// The real root k₀ of k tanh kh = K (1/m); K > 0, h > 0.
+double finite_depth_wavenumber(double K, double depth);
+/// The first `count` roots kₙ > 0 of k tan kh = −K, kₙh ∈ ((n − ½)π, nπ); K = ∞ gives (n − ½)π/h.
+std::vector<double> evanescent_wavenumbers(double K, double depth, int count);
+
+/// W with, besides its field-point gradient, its derivative with respect to the source depth ζ
+/// (W depends on z and ζ apart, not on z + ζ alone as in deep water).
+struct FiniteDepthTerm : WaveTerm {
+  Complex source_dz = 0.0;
+};
+
+class FiniteDepthGreen {
+ public:
+  /// K = ω²/g > 0, or +infinity for the ω = ∞ limit; depth h > 0 (m).
+  FiniteDepthGreen(double K, double depth);
+
+  double wavenumber() const { return k0_; }  ///< k₀ (infinite for K = ∞)
+  /// The sign of 1/r₁ in G: +1, or −1 for K = ∞.
+  double image_sign() const { return infinite_ ? -1.0 : 1.0; }
+
+  /// W = G − 1/r − (image sign)/r₁ − 1/r₂ and its gradient with respect to x; both points in the
+  /// water (−h ≤ z, ζ ≤ 0), not both on the free surface above each other.
+  FiniteDepthTerm wave_term(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const;
+  /// The two representations alone: near (any R, costly for R ≫ h) and far (R > 0, slow as R → 0).
+  FiniteDepthTerm near_field(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const;
+  FiniteDepthTerm far_field(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const;
+
+  /// Beyond this horizontal distance (in depths) the series is used.
+  static constexpr double kFarFieldDistance = 0.5;
+
+ private:
+  double K_, h_, k0_ = 0.0;
+  bool infinite_;
+  double pole_factor_ = 0.0;                ///< A = (k₀ + K)/Δ'(k₀)
+  std::vector<double> evanescent_, norms_;  ///< kₙ and Nₙ
+};
+
+}  // namespace bemgen
