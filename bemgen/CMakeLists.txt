@@ -1,7 +1,7 @@
 # Library: the in-house low-order panel BIEM (Green functions, panel integrals, radiation and
 # diffraction solver, hydrostatics, WAMIT-format output) and its CLI.
 find_package(OpenMP REQUIRED)
-add_library(bemgen src/case.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
+add_library(bemgen src/case.cpp src/finite_depth_green.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
                    src/wamit.cpp)
 target_include_directories(bemgen PUBLIC include)
 target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options lapacke openblas)

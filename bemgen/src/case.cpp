@@ -66,6 +66,11 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
         root.child("mesh").fail(fmt::format("panel {} of '{}' reaches above the waterline (z = {:.4g} m)", p + 1,
                                             c.mesh_path.string(), c.mesh.vertex(p, k).z()));
       }
+      if (c.mesh.vertex(p, k).z() < -c.substructure.water.depth * (1.0 + 1e-9)) {
+        root.child("mesh").fail(
+            fmt::format("panel {} of '{}' reaches below the seabed (z = {:.4g} m, water.depth {} m)", p + 1,
+                        c.mesh_path.string(), c.mesh.vertex(p, k).z(), c.substructure.water.depth));
+      }
     }
   }
   const auto summary = meshes::compute_hydrostatics(c.mesh, c.substructure.reference_point);

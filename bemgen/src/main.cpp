@@ -84,8 +84,10 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
       << YAML::EndMap;
   out << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "formulation"
       << YAML::Value << "source, constant panels, centroid collocation" << YAML::Key << "green_function" << YAML::Value
-      << "infinite depth" << YAML::Key << "irregular_frequencies" << YAML::Value << "none" << YAML::Key
-      << "symmetry_solved" << YAML::Value << solved_symmetry << YAML::EndMap;
+      << (std::isinf(c.substructure.water.depth) ? std::string("infinite depth")
+                                                 : fmt::format("finite depth, h = {} m", c.substructure.water.depth))
+      << YAML::Key << "irregular_frequencies" << YAML::Value << "none" << YAML::Key << "symmetry_solved" << YAML::Value
+      << solved_symmetry << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -104,8 +106,10 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
                     input, whole.panel_count(), memory / 1e9, available / 1e9));
   }
   std::vector<Problem> problems;
+  const bool finite_depth = std::isfinite(c.substructure.water.depth);
   if (c.include_limits) {
-    problems.push_back({Problem::Kind::Zero, 0.0, {}});
+    // In finite depth ω = 0 has no limit (heave added mass ~ ln(1/ω)): ω = ∞ only.
+    if (!finite_depth) problems.push_back({Problem::Kind::Zero, 0.0, {}});
     problems.push_back({Problem::Kind::Infinite, std::numeric_limits<double>::infinity(), {}});
   }
   std::vector<double> headings_rad;

@@ -11,8 +11,11 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <optional>
 #include <vector>
 
+#include "bemgen/finite_depth_green.hpp"
 #include "meshes/error.hpp"
 #include "meshes/symmetry.hpp"
 #include "shapefn/shape_functions.hpp"
@@ -79,9 +82,17 @@ BemBody make_body(const meshes::PanelMesh& mesh, const std::vector<Mode>& modes)
 }
 
 Solver::Solver(BemBody body, meshes::Water water) : body_(std::move(body)), water_(water) {
-  if (std::isfinite(water_.depth)) {
-    throw meshes::InputError(fmt::format(
-        "bemgen: water depth {} m: only infinite depth is solved so far (set water.depth: inf)", water_.depth));
+  if (!(water_.depth > 0.0)) {
+    throw meshes::InputError(fmt::format("bemgen: water.depth must be positive or inf, got {}", water_.depth));
+  }
+  for (std::size_t p = 0; p < body_.panels.size(); ++p) {
+    for (int c = 0; c < body_.panels[p].vertex_count; ++c) {
+      const double z = body_.panels[p].vertex[c].z();
+      if (z < -water_.depth * (1.0 + 1e-9)) {
+        throw meshes::InputError(fmt::format(
+            "bemgen: panel {} reaches below the seabed (z = {:.4g} m, water.depth = {} m)", p + 1, z, water_.depth));
+      }
+    }
   }
 }
 
@@ -116,6 +127,13 @@ FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
   return image;
 }
 
+// The panel mirrored in the seabed z = −h.
+FlatPanel seabed_image(const FlatPanel& panel, double depth) {
+  FlatPanel image = panel;
+  for (auto& v : image.vertex) v.z() = -2.0 * depth - v.z();
+  return image;
+}
+
 }  // namespace
 
 FrequencyResult Solver::solve(const Problem& problem) const {
@@ -128,6 +146,20 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   // The image 1/r₁ enters with + for ω → 0 (and for the finite-frequency Green function), with −
   // for ω → ∞ (φ = 0 on the free surface).
   const double image_sign = problem.kind == Problem::Kind::Infinite ? -1.0 : 1.0;
+  // Finite depth: the seabed image 1/r₂ exactly over the panels as well, the rest of G (finite
+  // frequency or ω = ∞) by the centroid rule like the deep-water wave term.
+  const double depth = water_.depth;
+  const bool finite_depth = std::isfinite(depth);
+  if (finite_depth && problem.kind == Problem::Kind::Zero) {
+    throw meshes::InputError(fmt::format(
+        "bemgen: water depth {} m: the ω = 0 limit does not exist in finite depth (the heave added mass grows like "
+        "ln(1/ω)); give frequencies only",
+        depth));
+  }
+  std::optional<FiniteDepthGreen> finite_depth_green;
+  if (finite_depth) finite_depth_green.emplace(finite ? K : std::numeric_limits<double>::infinity(), depth);
+  // The incident wave's wavenumber: k₀ tanh k₀h = K.
+  const double k0 = finite && finite_depth ? finite_depth_green->wavenumber() : K;
 
   std::vector<Reflection> group{{false, false}};
   if (body_.symmetry.xz) group.push_back({false, true});
@@ -151,21 +183,36 @@ FrequencyResult Solver::solve(const Problem& problem) const {
         const auto image = rankine_source(mirrored(source), x);
         S(i, j) = direct.potential + image_sign * image.potential;
         D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * image.gradient);
+        if (finite_depth) {
+          const auto seabed = rankine_source(seabed_image(source, depth), x);
+          S(i, j) += seabed.potential;
+          D(i, j) += body_.normals[i].dot(seabed.gradient);
+        }
       }
     }
-    if (!finite) continue;
+    if (!finite && !finite_depth) continue;
       // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
       // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
       // reversed horizontal part and the same vertical part.
 #pragma omp parallel for schedule(dynamic, 8)
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = i; j < n; ++j) {
-        const auto wave = infinite_depth_wave_term(body_.centroids[i], r(body_.centroids[j]), K);
+        // In finite depth G depends on z and ζ apart: the vertical part at x_j is ∂/∂ζ at x_i.
+        WaveTerm wave;
+        Complex source_dz;
+        if (finite_depth_green) {
+          const auto w = finite_depth_green->wave_term(body_.centroids[i], r(body_.centroids[j]));
+          wave = w;
+          source_dz = w.source_dz;
+        } else {
+          wave = infinite_depth_wave_term(body_.centroids[i], r(body_.centroids[j]), K);
+          source_dz = wave.gradient.z();
+        }
         S(i, j) += body_.areas[j] * wave.value;
         D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
         if (j == i) continue;
         Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
-        other.z() = wave.gradient.z();
+        other.z() = source_dz;
         S(j, i) += body_.areas[i] * wave.value;
         D(j, i) += body_.areas[i] * body_.normals[j].cast<Complex>().dot(other);
       }
@@ -175,13 +222,23 @@ FrequencyResult Solver::solve(const Problem& problem) const {
 
   const auto modes = static_cast<Eigen::Index>(body_.modes.size());
   const auto headings = finite ? static_cast<Eigen::Index>(problem.headings_rad.size()) : 0;
-  // The incident wave and its normal velocity at every image of every stored centroid.
+  // The incident wave and its normal velocity at every image of every stored centroid; in finite
+  // depth the vertical profile is cosh k₀(z+h)/cosh k₀h, written without overflow.
   const auto incident_at = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& normal, double beta, Complex& phi,
                                Complex& dphi_dn) {
-    phi = Complex(0.0, g / omega) * std::exp(K * x.z()) *
-          std::exp(Complex(0.0, -K * (x.x() * std::cos(beta) + x.y() * std::sin(beta))));
-    dphi_dn = phi * (Complex(0.0, -K * std::cos(beta)) * normal.x() + Complex(0.0, -K * std::sin(beta)) * normal.y() +
-                     K * normal.z());
+    double profile = std::exp(K * x.z()), profile_dz = K * profile;
+    if (finite_depth) {
+      const double up = std::exp(k0 * x.z()), down = std::exp(-k0 * (x.z() + 2.0 * depth));
+      const double scale = 1.0 + std::exp(-2.0 * k0 * depth);
+      profile = (up + down) / scale;
+      profile_dz = k0 * (up - down) / scale;
+    }
+    const Complex wave =
+        Complex(0.0, g / omega) * std::exp(Complex(0.0, -k0 * (x.x() * std::cos(beta) + x.y() * std::sin(beta))));
+    phi = wave * profile;
+    dphi_dn =
+        phi * (Complex(0.0, -k0 * std::cos(beta)) * normal.x() + Complex(0.0, -k0 * std::sin(beta)) * normal.y()) +
+        wave * profile_dz * normal.z();
   };
   std::vector<Eigen::MatrixXcd> incident(group.size(), Eigen::MatrixXcd(n, headings)),
       incident_normal(group.size(), Eigen::MatrixXcd(n, headings));

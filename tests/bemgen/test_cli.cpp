@@ -53,8 +53,8 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
   std::ofstream(dir_ / "above.gdf") << "t\n1 9.80665\n0 0\n1\n0 0 -1  1 0 -1  1 0 1  0 0 1\n";
   std::ofstream(dir_ / "above.tags") << "# meshes tags v1\ncomponents 1\nball\npanels 1\n1\n";
   std::ofstream(dir_ / "other.modes") << "# shapefn modes v1\npanels 3 modes 0\n1 0 0 -1\n2 0 0 -1\n3 0 0 -1\n";
-  std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 50}\ncomponents:\n  - name: ball\n"
-                                           "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
+  std::ofstream(dir_ / "s-shallow.yaml") << "name: ball\nwater: {depth: 0.5}\ncomponents:\n  - name: ball\n"
+                                            "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"frequencies: {omega: []}\n", "the frequency list is empty"},
       {"headings_deg: [400]\n", "outside ±360"},
@@ -83,10 +83,11 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
   }
   std::ofstream(dir_ / "bad.yaml")
-      << "substructure: s-finite.yaml\nmesh: ball.gdf\nfrequencies: {omega: [1.0]}\noutput: out/ball\n";
-  const auto finite = run("bemgen", at("bad.yaml"));
-  EXPECT_EQ(finite.status, 1);
-  EXPECT_NE(finite.err.find("only infinite depth"), std::string::npos) << finite.err;
+      << "substructure: s-shallow.yaml\nmesh: ball.gdf\nfrequencies: {omega: [1.0]}\noutput: out/ball\n";
+  const auto shallow = run("bemgen", at("bad.yaml"));  // the unit ball in 0.5 m of water
+  EXPECT_EQ(shallow.status, 1);
+  EXPECT_NE(shallow.err.find("reaches below the seabed"), std::string::npos) << shallow.err;
+  EXPECT_NE(shallow.err.find("bad.yaml:2: mesh"), std::string::npos) << shallow.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
 }
 

@@ -4,7 +4,7 @@
 //   mesh: windwec.gdf                   # .tags beside it
 //   modes: rigid                        # rigid | per-component-rigid | <file>.modes
 //   frequencies: {omega: {start: 0.05, stop: 3.0, step: 0.05}}   # or {omega: [..]} or {period: [..]}
-//   include_limits: true                # also ω = 0 and ω = ∞
+//   include_limits: true                # also ω = 0 (deep water only) and ω = ∞
 //   headings_deg: [0, 30]
 //   irregular_frequencies: none         # none (lid: not yet available)
 //   reference_length: 1.0               # WAMIT ULEN, m

@@ -1,0 +1,112 @@
+// The solver in finite depth on the floating hemisphere of radius a = 1 m (examples/hemisphere,
+// coarser panels for speed). References nobody here wrote: the deep-water solution (depth 10 a must
+// agree to 1 %, issue #4), the symmetry and sign of A and B, Haskind = pressure integration, and
+// the energy balance between damping and exciting force (Newman 1977, Marine Hydrodynamics §6.19):
+//   B_ii = k₀/(8π ρ g V_g) ∫₀^{2π} |X_i(β)|² dβ,  V_g = (ω/2k₀)(1 + 2k₀h/sinh 2k₀h),
+// so for the axisymmetric body B₃₃ = k₀|X₃|²/(4ρgV_g) and B₁₁ = k₀|X₁(0)|²/(8ρgV_g). On 272 panels
+// the discrete solution misses it by 3–4 % (first-order convergence), in deep and shallow water
+// alike: the two ratios must agree to 0.3 %. SI units.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "bemgen/finite_depth_green.hpp"
+#include "bemgen/solver.hpp"
+#include "helpers.hpp"
+#include "meshes/build.hpp"
+#include "meshes/error.hpp"
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+class FiniteDepthHemisphere : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    substructure_ = new meshes::Substructure(
+        meshes::load_substructure(test::source_dir() / "examples/hemisphere/substructure.yaml"));
+    substructure_->components[0].panel_size = 0.2;
+    substructure_->components[0].waterline_panel_size = 0.1;
+    mesh_ = new meshes::PanelMesh(meshes::build_mesh(*substructure_).stored);  // a quarter: xz and yz planes
+  }
+  static void TearDownTestSuite() {
+    delete mesh_;
+    delete substructure_;
+  }
+  static bemgen::Solver solver(double depth) {
+    meshes::Water water = substructure_->water;
+    water.depth = depth;
+    return bemgen::Solver(bemgen::make_body(*mesh_, bemgen::rigid_modes(substructure_->reference_point)), water);
+  }
+  static bemgen::FrequencyResult at(const bemgen::Solver& s, double ka, std::vector<double> headings = {}) {
+    bemgen::Problem p;
+    p.omega = std::sqrt(ka * substructure_->water.gravity);
+    p.headings_rad = std::move(headings);
+    return s.solve(p);
+  }
+  static meshes::Substructure* substructure_;
+  static meshes::PanelMesh* mesh_;
+};
+meshes::Substructure* FiniteDepthHemisphere::substructure_ = nullptr;
+meshes::PanelMesh* FiniteDepthHemisphere::mesh_ = nullptr;
+
+TEST_F(FiniteDepthHemisphere, TenDraftsDeepIsDeepWater) {
+  const auto deep = solver(std::numeric_limits<double>::infinity()), finite = solver(10.0);
+  for (double ka : {0.5, 2.0}) {
+    const auto d = at(deep, ka), f = at(finite, ka);
+    for (int i : {0, 2}) {
+      EXPECT_NEAR(f.added_mass(i, i), d.added_mass(i, i), 0.01 * d.added_mass(i, i)) << "ka " << ka << " mode " << i;
+      EXPECT_NEAR(f.damping(i, i), d.damping(i, i), 0.01 * d.damping(i, i)) << "ka " << ka << " mode " << i;
+    }
+  }
+  bemgen::Problem infinity;
+  infinity.kind = bemgen::Problem::Kind::Infinite;
+  const auto d = deep.solve(infinity).added_mass, f = finite.solve(infinity).added_mass;
+  for (int i : {0, 2}) EXPECT_NEAR(f(i, i), d(i, i), 0.01 * d(i, i)) << "A(inf) mode " << i;
+}
+
+TEST_F(FiniteDepthHemisphere, ShallowWaterKeepsThePhysics) {
+  const double depth = 2.0, g = substructure_->water.gravity, rho = substructure_->water.density;
+  const auto shallow = solver(depth), deep = solver(std::numeric_limits<double>::infinity());
+  for (double ka : {0.2, 1.2}) {
+    const auto r = at(shallow, ka, {0.0, 0.7}), d = at(deep, ka, {0.0});
+    const double omega = r.problem.omega, k0 = bemgen::finite_depth_wavenumber(ka, depth);
+    EXPECT_LT((r.added_mass - r.added_mass.transpose()).norm(), 0.01 * r.added_mass.norm()) << ka;
+    EXPECT_LT((r.damping - r.damping.transpose()).norm(), 0.01 * r.damping.norm()) << ka;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (r.damping + r.damping.transpose()));
+    EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-3 * r.damping.norm()) << ka;
+    for (int mode : {0, 1, 2, 4}) {
+      for (int h = 0; h < 2; ++h) {
+        EXPECT_LT(std::abs(r.haskind(mode, h) - r.excitation(mode, h)), 0.02 * r.excitation.col(h).norm())
+            << "ka " << ka << " mode " << mode;
+      }
+    }
+    const double group = omega / (2 * k0) * (1 + 2 * k0 * depth / std::sinh(2 * k0 * depth));
+    const double deep_group = g / (2 * omega);
+    for (const auto& [mode, factor] : {std::pair{2, 4.0}, std::pair{0, 8.0}}) {
+      const double shallow_ratio =
+          r.damping(mode, mode) * factor * rho * g * group / (k0 * std::norm(r.excitation(mode, 0)));
+      const double deep_ratio =
+          d.damping(mode, mode) * factor * rho * g * deep_group / (ka * std::norm(d.excitation(mode, 0)));
+      EXPECT_NEAR(shallow_ratio, 1.0, 0.05) << "ka " << ka << " mode " << mode;
+      EXPECT_NEAR(shallow_ratio, deep_ratio, 0.003) << "ka " << ka << " mode " << mode;
+    }
+    // The seabed matters at two drafts: heave damping differs from deep water by more than 5 %.
+    if (ka < 1.0) {
+      EXPECT_GT(std::abs(r.damping(2, 2) - d.damping(2, 2)), 0.05 * r.damping(2, 2)) << ka;
+    }
+  }
+}
+
+TEST_F(FiniteDepthHemisphere, RefusesZeroFrequencyAndTheSeabedInsideTheBody) {
+  bemgen::Problem zero;
+  zero.kind = bemgen::Problem::Kind::Zero;
+  EXPECT_THROW(solver(5.0).solve(zero), meshes::InputError);
+  EXPECT_THROW(solver(0.5), meshes::InputError);  // the hemisphere reaches z = −1
+  EXPECT_THROW(solver(0.0), meshes::InputError);
+}
+
+}  // namespace
