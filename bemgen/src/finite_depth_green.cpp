@@ -62,11 +62,14 @@ double bracketed_newton(const F& f, const D& df, double lo, double hi, double st
 struct Images {
   double sum, minus_difference, mean_depth;              // z + ζ, z − ζ (field minus source), h
   double E = 0.0, Ez = 0.0, Ezeta = 0.0, surface = 0.0;  // E(k), ∂E/∂z, ∂E/∂ζ, e^{k(z+ζ)}
-  void at(double k) {
+  /// At k, with decay = e^{−2kh}: three of the four exponentials are products of e^{k(z+ζ)},
+  /// e^{k(z−ζ)} and the decay (exact, not needing more exp calls) unless e^{k(z+ζ)} underflows.
+  void at(double k, double decay) {
     const double h = mean_depth;
     surface = std::exp(k * sum);
-    const double above = std::exp(-k * (2 * h - minus_difference)), below = std::exp(-k * (2 * h + minus_difference));
-    const double bottom = std::exp(-k * (sum + 4 * h));
+    const double shift = std::exp(k * minus_difference);
+    const double above = decay * shift, below = decay / shift;
+    const double bottom = surface > 1e-250 ? decay * decay / surface : std::exp(-k * (sum + 4 * h));
     E = surface + above + below + bottom;
     Ez = k * (surface + above - below - bottom);
     Ezeta = k * (surface - above + below - bottom);
@@ -142,7 +145,7 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
   std::array<Pole, 2> poles;
   int pole_count = 0;
   if (!infinite_) {
-    images.at(k0_);
+    images.at(k0_, std::exp(-2.0 * k0_ * h_));
     const double j0 = ::j0(k0_ * R), j1 = ::j1(k0_ * R);
     poles[0] = {k0_,
                 std::min(k0_, 2.0 / h_),
@@ -195,8 +198,8 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
       const double centre = a + (s + 0.5) * step;
       for (int q = 0; q < GaussLegendre16::n; ++q) {
         const double k = centre + 0.5 * step * kRule.x[q], weight = 0.5 * step * kRule.w[q];
-        images.at(k);
         const double decay = std::exp(-2.0 * k * h_);
+        images.at(k, decay);
         // The integrand less its slowly decaying deep-water part (for ω = ∞: less −e^{k(z+ζ)}).
         const double full = infinite_ ? -1.0 / (1.0 + decay) : (k + K_) / (k - K_ - (k + K_) * decay);
         const double deep = infinite_ ? -1.0 : (k + K_) / (k - K_);
@@ -229,7 +232,11 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
   if (!infinite_) {
     // PV∫ of the deep-water integrand less 1/r₁: the real part of the deep-water wave term, a
     // function of z + ζ (so its ζ-derivative is its z-derivative).
-    const WaveTerm deep = infinite_depth_wave_term(x, xi, K_);
+    // Its far-field series carries e^{−Y} Y₀(KR), infinite at R = 0 exactly (vertically aligned
+    // centroids): take R = 1e-12 h there (the function is even and smooth in R).
+    Eigen::Vector3d field = x;
+    if (R < 1e-12 * h_) field.x() += 1e-12 * h_;
+    const WaveTerm deep = infinite_depth_wave_term(field, xi, K_);
     t.value += deep.value.real();
     t.gradient += deep.gradient.real().cast<Complex>();
     t.source_dz += deep.gradient.z().real();
@@ -246,7 +253,7 @@ FiniteDepthTerm FiniteDepthGreen::far_field(const Eigen::Vector3d& x, const Eige
   Complex value = 0.0, dR = 0.0, dz = 0.0, dzeta = 0.0;
   if (!infinite_) {
     Images images{x.z() + xi.z(), x.z() - xi.z(), h_};
-    images.at(k0_);
+    images.at(k0_, std::exp(-2.0 * k0_ * h_));
     const double c = -kPi * pole_factor_, kR = k0_ * R;
     const Complex hankel0(::y0(kR), ::j0(kR)), hankel1(::y1(kR), ::j1(kR));
     value += c * images.E * hankel0;

@@ -5,7 +5,9 @@
 // condition ∂φ_j/∂n = U_j·n (n out of the body, into the water). Then, per unit amplitude,
 //   A_ij − i B_ij/ω = −ρ ∬ φ_j (U_i·n) dS,           (radiation: added mass, damping)
 //   X_i = iωρ ∬ (φ_I + φ_S) (U_i·n) dS,                (exciting force, unit wave amplitude)
-// with the incident wave φ_I = (ig/ω) e^{Kz} e^{−iK(x cos β + y sin β)} (elevation e^{i(ωt − K x·β)}).
+// with the incident wave φ_I = (ig/ω) e^{Kz} e^{−iK(x cos β + y sin β)} (elevation e^{i(ωt − K x·β)});
+// in water of depth h, φ_I = (ig/ω) cosh k₀(z+h)/cosh k₀h e^{−ik₀(x cos β + y sin β)}, k₀ tanh k₀h = K,
+// and G is the finite-depth function (finite_depth_green.hpp; ω = 0 is then refused).
 #pragma once
 
 #include <Eigen/Core>
