@@ -101,6 +101,27 @@ TEST_F(FiniteDepthHemisphere, ShallowWaterKeepsThePhysics) {
   }
 }
 
+// A published-method value in strongly finite depth: two coaxial cylinders heaving together (radius
+// 0.5 m to draft 0.5 m under radius 1 m to draft 0.25 m) in h = 1.001 m, propagating wavenumber
+// m₀ = 1/m, ρ = 1023, g = 9.81: A33 = 1600.79 kg, B33 = 3222.35 N s/m by the matched eigenfunction
+// expansion (Chau & Yeung 2010, IWWWFB 25; 100 terms per region) as tabulated in OpenFLASH
+// (symbiotic-engineering/OpenFLASH, dev/python/test/data/config-key.md, config0). 848 panels give
+// −0.8 % and −2.1 %, 3,024 panels −0.3 % and −0.5 % (first-order convergence).
+TEST(FiniteDepthCompoundCylinder, HeaveMatchesTheEigenfunctionExpansion) {
+  const auto substructure = test::substructure_from(
+      "name: compound\nwater: {depth: 1.001, density: 1023.0, gravity: 9.81}\nsymmetry: auto\ncomponents:\n"
+      "  - name: body\n    geometry:\n      type: revolution\n"
+      "      profile: [[1.0, 0.1], [1.0, -0.25], [0.5, -0.25], [0.5, -0.5], [0.0, -0.5]]\n    panel_size: 0.1\n");
+  const auto mesh = meshes::build_mesh(substructure).stored;
+  const bemgen::Solver solver(bemgen::make_body(mesh, bemgen::rigid_modes(Eigen::Vector3d::Zero())),
+                              substructure.water);
+  bemgen::Problem p;
+  p.omega = std::sqrt(substructure.water.gravity * std::tanh(1.0 * substructure.water.depth));  // K = m₀ tanh m₀h
+  const auto r = solver.solve(p);
+  EXPECT_NEAR(r.added_mass(2, 2), 1600.79, 0.015 * 1600.79);
+  EXPECT_NEAR(r.damping(2, 2), 3222.35, 0.03 * 3222.35);
+}
+
 TEST_F(FiniteDepthHemisphere, RefusesZeroFrequencyAndTheSeabedInsideTheBody) {
   bemgen::Problem zero;
   zero.kind = bemgen::Problem::Kind::Zero;
