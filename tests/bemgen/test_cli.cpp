@@ -44,6 +44,25 @@ TEST_F(BemgenCli, WritesTheDatabase) {
   EXPECT_EQ(std::count(std::istreambuf_iterator<char>(three), {}, '\n'), 2 * 2 * 6);
 }
 
+TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
+  std::filesystem::create_directories(dir_ / "out");
+  std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 5}\ncomponents:\n  - name: ball\n"
+                                           "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
+  std::ofstream(dir_ / "finite.yaml") << "substructure: s-finite.yaml\nmesh: ball.gdf\nfrequencies: {omega: [1.0]}\n"
+                                         "output: out/ball\n";
+  const auto r = run("bemgen", at("finite.yaml"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("[2/2] omega = 1 rad/s"), std::string::npos) << r.err;  // ω = ∞ and ω = 1
+  std::ifstream one(dir_ / "out/ball.1");
+  const std::string text((std::istreambuf_iterator<char>(one)), {});
+  EXPECT_EQ(text.find("-0.100000E+01"), std::string::npos);  // no PER = −1 (ω = 0)
+  EXPECT_NE(text.find(" 0.000000E+00"), std::string::npos);  // PER = 0 (ω = ∞)
+  std::ifstream sidecar(dir_ / "out/ball.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(sidecar)), {});
+  EXPECT_NE(yaml.find("depth: 5"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("finite depth, h = 5 m"), std::string::npos) << yaml;
+}
+
 TEST_F(BemgenCli, BadInputIsOneSentence) {
   std::filesystem::create_directories(dir_ / "out");
   // A mesh with its normals into the body, and one reaching above the waterline.
