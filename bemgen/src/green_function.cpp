@@ -123,10 +123,13 @@ WaveIntegrals wave_integrals_far_field(double X, double Y) {
     dp_prev = dp;
     dp = dp_next;
   }
+  // The wave part e^{−Y} Y₀(X) has a spurious logarithm at X = 0, where F = −e^{−Y} Ei(Y) is the
+  // series alone; there Y = ρ > 40 makes the wave part below 1e-17 elsewhere, so it is dropped.
+  const double y0 = X > 0.0 ? std::cyl_neumann(0.0, X) : 0.0, y1 = X > 0.0 ? std::cyl_neumann(1.0, X) : 0.0;
   WaveIntegrals w;
-  w.F = -kPi * std::exp(-Y) * std::cyl_neumann(0.0, X) - sum;
+  w.F = -kPi * std::exp(-Y) * y0 - sum;
   // ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁  ⇒  F₁ = −∂F/∂X − (1/X)(1 − Y/ρ); ∂Y₀/∂X = −Y₁.
-  const double dF_dx = kPi * std::exp(-Y) * std::cyl_neumann(1.0, X) - dsum_dx;
+  const double dF_dx = kPi * std::exp(-Y) * y1 - dsum_dx;
   w.F1 = -dF_dx - (X > 0.0 ? (1.0 - c) / X : 0.0);
   return w;
 }

@@ -68,10 +68,16 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
   out << YAML::EndSeq;
   out << YAML::Key << "static_buoyancy" << YAML::Value << YAML::Flow
       << std::vector<double>(f0.data(), f0.data() + f0.size());
-  out << YAML::Key << "hydrostatics" << YAML::Value;  // what the .hst holds
+  out << YAML::Key << "hydrostatics" << YAML::Value;  // what the .hst holds: exact for joint modes
   emit_matrix(out, stiffness);
   out << YAML::Key << "hydrostatics_newman" << YAML::Value;  // Newman's formula for every mode
   emit_matrix(out, newman);
+  Eigen::Index row = 0, column = 0;
+  const double largest = (stiffness - newman).cwiseAbs().maxCoeff(&row, &column);
+  out << YAML::Key << "hydrostatics_vs_newman" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "max_abs_difference" << YAML::Value << largest << YAML::Key << "at" << YAML::Value << YAML::Flow
+      << std::vector<int>{int(row) + 1, int(column) + 1} << YAML::Key << "relative_to_max_entry" << YAML::Value
+      << largest / stiffness.cwiseAbs().maxCoeff() << YAML::EndMap;
   out << YAML::Key << "haskind_vs_direct" << YAML::Value << YAML::BeginSeq;
   for (const auto& [omega, difference] : haskind) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "omega" << YAML::Value << omega << YAML::Key
@@ -160,8 +166,8 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
     }
   }
   const Eigen::MatrixXd newman = newman_hydrostatics(full, db.density, db.gravity);
-  db.stiffness = database_hydrostatics(full, whole, c.substructure, newman);
-  const Eigen::VectorXd f0 = static_buoyancy(full, db.density, db.gravity);
+  db.stiffness = database_hydrostatics(full, whole, c.substructure);
+  const Eigen::VectorXd f0 = static_buoyancy(full, whole, c.substructure);
   const auto mesh_summary = meshes::summarize(c.mesh, c.substructure.reference_point);
 
   meshes::AtomicOutputs outputs;

@@ -1,12 +1,19 @@
 // The bemgen executable end to end on the hemisphere: the four outputs, and one clear sentence with
-// exit code != 0 and no output for every bad input the case can hold.
+// exit code != 0 and no output for every bad input the case can hold. On WindWEC pitching, the
+// WAMIT files of the generalized-mode run equal Tᵀ (multi-body files) T to their printed precision.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <complex>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "helpers.hpp"
+#include "meshes/substructure.hpp"
+#include "shapefn/kinematics.hpp"
 
 namespace {
 
@@ -108,6 +115,100 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
   EXPECT_NE(shallow.err.find("reaches below the seabed"), std::string::npos) << shallow.err;
   EXPECT_NE(shallow.err.find("bad.yaml:2: mesh"), std::string::npos) << shallow.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
+}
+
+// A WAMIT .1 or .3 file read back: per period (and heading), the matrix of nondimensional values.
+struct WamitFiles {
+  std::map<double, Eigen::MatrixXd> added_mass, damping;
+  std::map<std::pair<double, double>, Eigen::VectorXcd> excitation;
+};
+
+WamitFiles read_wamit(const std::filesystem::path& prefix, int modes) {
+  WamitFiles f;
+  std::ifstream one(prefix.string() + ".1");
+  for (std::string line; std::getline(one, line);) {
+    std::istringstream in(line);
+    double period, a, b = 0.0;
+    int i, j;
+    in >> period >> i >> j >> a;
+    if (!(in >> b)) b = 0.0;  // PER = −1 and 0 carry Ā only
+    for (auto* m : {&f.added_mass, &f.damping}) m->try_emplace(period, Eigen::MatrixXd::Zero(modes, modes));
+    f.added_mass[period](i - 1, j - 1) = a;
+    f.damping[period](i - 1, j - 1) = b;
+  }
+  std::ifstream three(prefix.string() + ".3");
+  for (std::string line; std::getline(three, line);) {
+    std::istringstream in(line);
+    double period, heading, modulus, phase, re, im;
+    int i;
+    in >> period >> heading >> i >> modulus >> phase >> re >> im;
+    auto& x = f.excitation.try_emplace({period, heading}, Eigen::VectorXcd::Zero(modes)).first->second;
+    x[i - 1] = {re, im};
+  }
+  return f;
+}
+
+template <typename Matrix>
+double largest(const Matrix& m) {
+  return m.cwiseAbs().maxCoeff();
+}
+
+TEST(BemgenCliWindWec, GeneralizedFilesAreTheTransformedMultiBodyFiles) {
+  const auto dir = test::scratch_dir(fmt::format("bemgen-windwec-{}", ::getpid()));
+  // The example, coarse and in deep water (the identity holds at any resolution and depth).
+  std::ifstream example(test::source_dir() / "examples/windwec/substructure-pitching.yaml");
+  std::string yaml((std::istreambuf_iterator<char>(example)), {});
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"depth: 320.0", "depth: inf"},
+           {"panel_size: 1.5", "panel_size: 8.0\n    waterline_panel_size: 3.0"},
+           {"panel_size: 0.6", "panel_size: 2.0\n    waterline_panel_size: 1.5"}}) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  }
+  std::ofstream(dir / "s.yaml") << yaml;
+  const auto path = [&](const char* name) { return (dir / name).string(); };
+  ASSERT_EQ(run("meshes", fmt::format("build {} -o {}", path("s.yaml"), path("w.gdf"))).status, 0);
+  ASSERT_EQ(run("shapefn", fmt::format("{} --mesh {} -o {}", path("s.yaml"), path("w.gdf"), path("w.modes"))).status,
+            0);
+  for (const auto& [modes, output] : {std::pair{"w.modes", "gen"}, std::pair{"per-component-rigid", "mb"}}) {
+    std::ofstream(dir / "case.yaml") << "substructure: s.yaml\nmesh: w.gdf\nmodes: " << modes
+                                     << "\nfrequencies: {omega: [0.5, 1.1]}\nheadings_deg: [0, 30]\noutput: " << output
+                                     << "\n";
+    const auto r = run("bemgen", path("case.yaml") + " --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const auto gen = read_wamit(dir / "gen", 7), mb = read_wamit(dir / "mb", 12);
+  const auto s = meshes::load_substructure(dir / "s.yaml");
+  const auto joint = shapefn::joint_modes(s);
+  Eigen::MatrixXd t(12, 7);
+  t << shapefn::kinematic_map(s, joint, 0), shapefn::kinematic_map(s, joint, 1);
+  // ULEN = 1: Ā = A/ρ, B̄ = B/(ρω), X̄ = X/(ρg) scale both runs alike. 7 significant digits: 1e-5.
+  ASSERT_EQ(gen.added_mass.size(), 4u);  // ω = 0, ∞ and the two frequencies
+  for (const auto& [period, a] : gen.added_mass) {
+    const Eigen::MatrixXd expected_a = t.transpose() * mb.added_mass.at(period) * t;
+    EXPECT_LT(largest(a - expected_a), 1e-5 * largest(expected_a)) << "PER " << period;
+    const Eigen::MatrixXd expected_b = t.transpose() * mb.damping.at(period) * t;
+    EXPECT_LT(largest(gen.damping.at(period) - expected_b), 1e-5 * largest(expected_b) + 1e-300) << "PER " << period;
+  }
+  ASSERT_EQ(gen.excitation.size(), 4u);
+  for (const auto& [key, x] : gen.excitation) {
+    const Eigen::VectorXcd expected = t.transpose().cast<std::complex<double>>() * mb.excitation.at(key);
+    EXPECT_LT(largest(x - expected), 1e-5 * largest(expected)) << "PER " << key.first << " heading " << key.second;
+  }
+  // The .hst holds the exact linearisation: symmetric hinge couplings, WAMIT's C46 = −ρgV x_B, C64 = 0.
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(7, 7);
+  std::ifstream hst(dir / "gen.hst");
+  for (int i, j; hst >> i >> j;) hst >> c(i - 1, j - 1);
+  EXPECT_NEAR(c(6, 4), c(4, 6), 1e-6 * c(6, 6));
+  EXPECT_LT(c(3, 5), -1e-3 * c(6, 6));
+  EXPECT_NEAR(c(5, 3), 0.0, 1e-12 * c(6, 6));  // round-off of the second-order kinematics
+  std::ifstream sidecar(dir / "gen.yaml");
+  const std::string text((std::istreambuf_iterator<char>(sidecar)), {});
+  for (const char* key : {"hydrostatics:", "hydrostatics_newman:", "hydrostatics_vs_newman:", "static_buoyancy:"})
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  // The couplings are in the files: the hinge's added mass with platform pitch.
+  EXPECT_GT(std::abs(gen.added_mass.begin()->second(4, 6)), 1e-3 * std::abs(gen.added_mass.begin()->second(6, 6)));
 }
 
 }  // namespace

@@ -110,6 +110,17 @@ TEST(GreenFunction, FarFieldSeriesMatchesTheIntegral) {
   EXPECT_NEAR(w.F1, direct(1, 25.0, 45.0), 1e-9);
 }
 
+// On the vertical (X = 0, a panel's own wave term and panels above one another) the integral is
+// elementary, F(0, Y) = PV∫ e^{−tY}/(t − 1) dt = −e^{−Y} Ei(Y), on both sides of the switch at 40.
+TEST(GreenFunction, OnTheVerticalIsTheExponentialIntegral) {
+  for (double Y : {5.0, 30.0, 39.9, 40.1, 60.0, 200.0}) {
+    const auto w = bemgen::wave_integrals(0.0, Y);
+    const double exact = -std::exp(-Y) * std::expint(Y);
+    EXPECT_NEAR(w.F, exact, 1e-9 * std::abs(exact)) << Y;
+    EXPECT_EQ(w.F1, 0.0) << Y;
+  }
+}
+
 // The fast composite rule the solver uses against the adaptive quadrature, over the whole range:
 // on and near the free surface (Y/X down to 1e-9), at the origin's neighbourhood, far out.
 TEST(GreenFunction, FastRuleMatchesTheAdaptiveQuadrature) {

@@ -94,4 +94,38 @@ TEST_F(Hemisphere, LimitsBracketTheFrequencyRange) {
   EXPECT_LT(at(2.0).added_mass(2, 2), std::min(a0(2, 2), ainf(2, 2)));
 }
 
+// A(ω) → A(∞) on a submerged sphere (radius a, centre 2a deep). A surface-piercing body has
+// irregular frequencies that crowd together as Ka grows (the hemisphere's first near Ka ≈ 2.5 and
+// more every ΔKa of order 1 beyond), and resolving waves of length 2πa/Ka on it needs panels far
+// below a/Ka; a submerged body has no interior free surface, hence no irregular frequencies, and its
+// wave field decays like e^{−K|z|}, so a coarse mesh resolves every Ka. For large K at fixed
+// distance, F(X, Y) = −1/ρ − Y/ρ³ + O(ρ⁻³) (ρ = √(X² + Y²), Newman 1985), so
+// G = 1/r − 1/r₁ − 2|z + ζ|/(K r₁³) + O(K⁻²): A(ω) − A(∞) falls like 1/K, and B like e^{−2K·depth}.
+TEST(SubmergedSphere, AddedMassTendsToItsInfiniteFrequencyLimitLikeOneOverK) {
+  const auto s = test::single("{type: sphere, radius: 1.0, center: [0, 0, -2.0]}", 0.3);
+  const bemgen::Solver solver(bemgen::make_body(meshes::build_mesh(s).whole, bemgen::rigid_modes(s.reference_point)),
+                              s.water);
+  bemgen::Problem infinity;
+  infinity.kind = bemgen::Problem::Kind::Infinite;
+  const Eigen::MatrixXd limit = solver.solve(infinity).added_mass;
+  std::vector<Eigen::MatrixXd> difference;
+  for (double ka : {10.0, 20.0, 40.0}) {
+    bemgen::Problem p;
+    p.omega = std::sqrt(ka * s.water.gravity);
+    const auto r = solver.solve(p);
+    EXPECT_LT(r.damping.cwiseAbs().maxCoeff(), 1e-9 * p.omega * limit.cwiseAbs().maxCoeff()) << "Ka " << ka;
+    difference.push_back(r.added_mass - limit);
+  }
+  // Measured (240 panels): A∞ = 2,288 (surge), 2,218 kg (heave); A − A∞ = −9.1, −4.3, −2.1 and
+  // −17.6, −8.3, −4.0 kg at Ka = 10, 20, 40. The O(K⁻²) term makes each ratio 2 (1 + O(1/Ka)).
+  for (int k : {0, 2}) {  // surge and heave
+    const double d10 = difference[0](k, k), d20 = difference[1](k, k), d40 = difference[2](k, k);
+    EXPECT_LT(std::abs(d10), 0.01 * limit(k, k)) << k;
+    EXPECT_NEAR(d10 / d20, 2.0, 0.25) << k;
+    EXPECT_NEAR(d20 / d40, 2.0, 0.15) << k;
+  }
+  // Every entry converges, the rotations about the origin (2a above the centre) included.
+  EXPECT_LT(difference[2].cwiseAbs().maxCoeff(), difference[0].cwiseAbs().maxCoeff() / 3.0);
+}
+
 }  // namespace
