@@ -109,10 +109,11 @@ TEST(ExactHydrostatics, HingeCouplingsMatchTheFrustumByHand) {
   const double c57 =
       w.rho_g * (wp_second_moment + f.area * (f.x_c - r.x()) * (f.x_c - p.x()) + f.volume * (f.z_b - p.z()));
   const double c37 = -w.rho_g * f.area * (f.x_c - p.x());
-  // Equal-area polygons make area and volume exact; the second moment is within O(θ⁴) (meshes README).
-  EXPECT_NEAR(c(6, 6), c77, 1e-4 * c77);
-  EXPECT_NEAR(c(4, 6), c57, 1e-4 * c77);
-  EXPECT_NEAR(c(6, 4), c57, 1e-4 * c77);
+  // Equal-area polygons make area and volume exact; the second moment is within O(θ⁴) (meshes README):
+  // measured 2e-8.
+  EXPECT_NEAR(c(6, 6), c77, 1e-6 * c77);
+  EXPECT_NEAR(c(4, 6), c57, 1e-6 * c77);
+  EXPECT_NEAR(c(6, 4), c57, 1e-6 * c77);
   EXPECT_NEAR(c(2, 6), c37, 1e-4 * std::abs(c37));
   EXPECT_NEAR(c(6, 2), c37, 1e-4 * std::abs(c37));
   for (int k : {0, 1, 3, 5}) {
@@ -142,7 +143,7 @@ TEST(ExactHydrostatics, EqualsDifferencesOfTheDisplacedMeshBuoyancy) {
     return q;
   };
   const Eigen::VectorXd column = -(loads(eps) - loads(-eps)) / (2.0 * eps);
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(c(i, 6), column[i], 1e-6 * scale) << i;
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(c(i, 6), column[i], 1e-7 * scale) << i;
   EXPECT_LT((loads(0.0) - f0).norm(), 1e-9 * f0.norm());
   // Row 7 against platform pitch: the hinge moves with the platform (p' = r + R(α)(p − r)).
   auto hinge_moment = [&](double alpha) {
