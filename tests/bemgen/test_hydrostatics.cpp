@@ -1,9 +1,10 @@
-// The exact generalized-mode hydrostatics (DESIGN §4.2) on WindWEC pitching
-// (examples/windwec/substructure-pitching.yaml): the hinge couplings against closed forms derived
-// by hand for the frustum float, against central differences of the buoyancy of the exactly
-// displaced mesh (pressure integration, and the potential from meshes' hydrostatics), the rigid
-// block against the classic matrix (WAMIT's convention, Lee & Newman's WAMIT manual §3.1) and a
-// free joint against the float's own classic matrix about the joint point. Units: SI.
+// The exact generalized-mode hydrostatics (DESIGN §4.2) on WindWEC (examples/windwec): the hinge
+// (pitching variant) and slider (heaving variant) couplings against closed forms derived by hand for
+// the frustum float; against central differences of the buoyancy of the exactly displaced mesh
+// (pressure integration, and the potential from meshes' hydrostatics); the rigid block against the
+// classic matrix as the WAMIT User Manual defines it (C46 = −ρgV x_B, C64 = 0), and a free joint
+// against the float's own classic matrix about the joint point. Units: SI.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -27,9 +28,9 @@ struct WindWec {
   double rho_g;
 };
 
-WindWec windwec(bool free_joint = false) {
+WindWec windwec(bool free_joint = false, const char* variant = "pitching") {
   WindWec w;
-  w.s = meshes::load_substructure(test::source_dir() / "examples/windwec/substructure-pitching.yaml");
+  w.s = meshes::load_substructure(test::source_dir() / fmt::format("examples/windwec/substructure-{}.yaml", variant));
   if (free_joint) {
     w.s.components[1].joint->type = meshes::Joint::Type::Free;
     w.s.components[1].joint->dofs = {"x", "y", "z", "rx", "ry", "rz"};
@@ -124,6 +125,22 @@ TEST(ExactHydrostatics, HingeCouplingsMatchTheFrustumByHand) {
   const Eigen::VectorXd f0 = bemgen::static_buoyancy(w.body, w.whole, w.s);
   EXPECT_NEAR(f0[6], -w.rho_g * f.volume * (f.x_c - p.x()), 1e-6 * w.rho_g * f.volume * (f.x_c - p.x()));
   EXPECT_NEAR(f0[2], w.rho_g * meshes::compute_hydrostatics(w.whole, r).volume, 1e-9 * f0[2]);
+}
+
+// The heaving variant's slider along e_z: C77 = ρgA_wp of the float, C(pitch, 7) = −ρgA_wp (x_c − x_ref)
+// (a platform rotation turns the slider's axis, but a vertical axis tilts only horizontally), F0_7 = ρgV.
+TEST(ExactHydrostatics, SliderCouplingsMatchTheFrustumByHand) {
+  const auto w = windwec(false, "heaving");
+  ASSERT_EQ(w.joint.size(), 1u);
+  const Eigen::MatrixXd c = bemgen::exact_hydrostatics(w.body, w.whole, w.s);
+  const Float f = float_closed_form(w.s);
+  const double c77 = w.rho_g * f.area, c57 = -w.rho_g * f.area * (f.x_c - w.s.reference_point.x());
+  EXPECT_NEAR(c(6, 6), c77, 1e-9 * c77);
+  EXPECT_NEAR(c(6, 2), c77, 1e-9 * c77);
+  EXPECT_NEAR(c(4, 6), c57, 1e-9 * std::abs(c57));
+  EXPECT_NEAR(c(6, 4), c57, 1e-9 * std::abs(c57));
+  for (int k : {0, 1, 3, 5}) EXPECT_NEAR(c(6, k), 0.0, 1e-9 * c77) << k;
+  EXPECT_NEAR(bemgen::static_buoyancy(w.body, w.whole, w.s)[6], w.rho_g * f.volume, 1e-9 * w.rho_g * f.volume);
 }
 
 TEST(ExactHydrostatics, EqualsDifferencesOfTheDisplacedMeshBuoyancy) {
