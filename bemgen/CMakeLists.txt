@@ -1,11 +1,13 @@
 # Library: the in-house low-order panel BIEM (Green functions, panel integrals, radiation and
 # diffraction solver, hydrostatics, WAMIT-format output) and its CLI.
 find_package(OpenMP REQUIRED)
-add_library(bemgen src/case.cpp src/finite_depth_green.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
+add_library(bemgen src/case.cpp src/distribute.cpp src/finite_depth_green.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
                    src/wamit.cpp)
 target_include_directories(bemgen PUBLIC include)
 target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options lapacke openblas)
 
-add_executable(bemgen_cli src/main.cpp)
+# The CLI alone speaks MPI (mpirun -n K bemgen case.yaml: frequencies split across ranks).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(bemgen_cli src/main.cpp src/mpi_job.cpp)
 set_target_properties(bemgen_cli PROPERTIES OUTPUT_NAME bemgen)
-target_link_libraries(bemgen_cli PRIVATE bemgen project_options CLI11::CLI11)
+target_link_libraries(bemgen_cli PRIVATE bemgen project_options CLI11::CLI11 MPI::MPI_CXX)

@@ -1,14 +1,18 @@
 // bemgen: added mass, damping, exciting forces and hydrostatics of a substructure's modes by our own
-// low-order panel method, written as a WAMIT database (.1 .3 .hst) with a YAML sidecar.
+// low-order panel method, written as a WAMIT database (.1 .3 .hst) with a YAML sidecar. Under
+// mpirun the problems are split round-robin across the ranks and rank 0 writes the files.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <numbers>
 
 #include "bemgen/case.hpp"
+#include "bemgen/distribute.hpp"
 #include "bemgen/hydrostatics.hpp"
 #include "bemgen/solver.hpp"
 #include "bemgen/wamit.hpp"
@@ -17,6 +21,7 @@
 #include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/json.hpp"
+#include "mpi_job.hpp"
 
 namespace {
 
@@ -92,7 +97,59 @@ std::string sidecar(const Case& c, const BemBody& body, const Eigen::MatrixXd& s
   return std::string(out.c_str()) + "\n";
 }
 
-int run(const std::string& input, const std::vector<std::string>& overrides, bool json, bool quiet) {
+std::string label(const Problem& p) {
+  return p.kind == Problem::Kind::Zero       ? "omega = 0"
+         : p.kind == Problem::Kind::Infinite ? "omega = inf"
+                                             : fmt::format("omega = {:.4g} rad/s", p.omega);
+}
+
+// This rank's share of the problems, each with a progress line (prefixed by the rank under MPI).
+std::vector<Outcome> solve_share(const Solver& solver, const std::vector<Problem>& problems, const MpiJob& job,
+                                 bool quiet) {
+  const auto share = problems_of_rank(problems.size(), job.rank(), job.size());
+  const std::string who = job.size() > 1 ? fmt::format("rank {}/{} ", job.rank(), job.size()) : "";
+  std::vector<Outcome> outcomes;
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < share.size(); ++k) {
+    Outcome o;
+    o.index = share[k];
+    const auto& p = problems[o.index];
+    try {
+      o.result = solver.solve(p);
+      if (!o.result.added_mass.allFinite() || !o.result.damping.allFinite())
+        throw std::runtime_error("non-finite result (singular system?)");
+    } catch (const std::exception& e) {
+      o.error = e.what();
+    }
+    if (!quiet) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print(stderr, "bemgen: {}[{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n",
+                 who, k + 1, share.size(), label(p), o.result.assembly_seconds, o.result.solve_seconds, elapsed,
+                 elapsed / double(k + 1) * double(share.size() - k - 1));
+    }
+    outcomes.push_back(std::move(o));
+  }
+  return outcomes;
+}
+
+// Rank 0: every rank's outcomes in problem order; other ranks: empty. One process: its own.
+std::vector<Outcome> gather_outcomes(std::vector<Outcome> mine, const MpiJob& job, bool quiet) {
+  if (job.size() == 1) return mine;
+  std::vector<Outcome> all;
+  std::vector<double> busy;  // seconds of assembly and solve per rank
+  for (const auto& bytes : job.gather(pack(mine))) {
+    busy.push_back(0.0);
+    for (auto& o : unpack(bytes)) {
+      busy.back() += o.result.assembly_seconds + o.result.solve_seconds;
+      all.push_back(std::move(o));
+    }
+  }
+  std::sort(all.begin(), all.end(), [](const Outcome& a, const Outcome& b) { return a.index < b.index; });
+  if (job.rank() == 0 && !quiet) fmt::print(stderr, "bemgen: busy per rank {:.2f} s\n", fmt::join(busy, " s, "));
+  return all;
+}
+
+int run(const MpiJob& job, const std::string& input, const std::vector<std::string>& overrides, bool json, bool quiet) {
   const Case c = load_case(input, overrides);
   const meshes::PanelMesh whole = c.mesh.symmetry.any() ? c.mesh.expanded() : c.mesh;
   const BemBody full = make_body(whole, c.modes);  // hydrostatics integrate over every panel
@@ -115,13 +172,17 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   std::vector<double> headings_rad;
   for (double h : c.headings_deg) headings_rad.push_back(h * std::numbers::pi / 180.0);
   for (double w : c.omegas) problems.push_back({Problem::Kind::Finite, w, headings_rad});
-  if (!quiet) {
-    fmt::print(
-        stderr,
-        "bemgen: {} panels ({} solved, symmetry {}), {} modes, {} headings, {} problems; {:.2f} GB per frequency\n",
-        whole.panel_count(), solver.body().panels.size(), solver.body().symmetry.name(), c.modes.size(),
-        c.headings_deg.size(), problems.size(), memory / 1e9);
+  if (!quiet && job.rank() == 0) {
+    fmt::print(stderr,
+               "bemgen: {} panels ({} solved, symmetry {}), {} modes, {} headings, {} problems{}; {:.2f} GB per "
+               "frequency{}\n",
+               whole.panel_count(), solver.body().panels.size(), solver.body().symmetry.name(), c.modes.size(),
+               c.headings_deg.size(), problems.size(),
+               job.size() > 1 ? fmt::format(" over {} MPI ranks", job.size()) : "", memory / 1e9,
+               job.size() > 1 ? " and rank" : "");
   }
+  const auto outcomes = gather_outcomes(solve_share(solver, problems, job, quiet), job, quiet);
+  if (job.rank() != 0) return 0;  // rank 0 reports failures and writes the files
 
   WamitDatabase db;
   db.density = c.substructure.water.density;
@@ -130,33 +191,18 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
   for (const auto& m : c.modes) db.rotational.push_back(!m.translation);
   std::vector<std::string> failures;
   HaskindCheck haskind;
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < problems.size(); ++k) {
-    const auto& p = problems[k];
-    const std::string label = p.kind == Problem::Kind::Zero       ? "omega = 0"
-                              : p.kind == Problem::Kind::Infinite ? "omega = inf"
-                                                                  : fmt::format("omega = {:.4g} rad/s", p.omega);
-    double assembly = 0.0, solve = 0.0;
-    try {
-      const auto r = solver.solve(p);
-      assembly = r.assembly_seconds;
-      solve = r.solve_seconds;
-      if (!r.added_mass.allFinite() || !r.damping.allFinite())
-        throw std::runtime_error("non-finite result (singular system?)");
-      db.radiation.push_back({p.omega, r.added_mass, r.damping});
-      if (p.kind == Problem::Kind::Finite) {
-        db.excitation.push_back({p.omega, c.headings_deg, r.excitation});
-        haskind.emplace_back(p.omega,
-                             (r.haskind - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff());
-      }
-    } catch (const std::exception& e) {
-      failures.push_back(fmt::format("{} ({})", label, e.what()));
+  for (const auto& o : outcomes) {
+    const auto& p = problems[o.index];
+    if (!o.error.empty()) {
+      failures.push_back(fmt::format("{} ({})", label(p), o.error));
+      continue;
     }
-    if (!quiet) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      fmt::print(stderr, "bemgen: [{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n",
-                 k + 1, problems.size(), label, assembly, solve, elapsed,
-                 elapsed / double(k + 1) * double(problems.size() - k - 1));
+    const auto& r = o.result;
+    db.radiation.push_back({p.omega, r.added_mass, r.damping});
+    if (p.kind == Problem::Kind::Finite) {
+      db.excitation.push_back({p.omega, c.headings_deg, r.excitation});
+      haskind.emplace_back(p.omega,
+                           (r.haskind - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff());
     }
   }
   const Eigen::MatrixXd newman = newman_hydrostatics(full, db.density, db.gravity);
@@ -195,6 +241,7 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
 }  // namespace
 
 int main(int argc, char** argv) {
+  const bemgen::MpiJob job(&argc, &argv);
   CLI::App app{"bemgen: added mass, damping, exciting forces and hydrostatics in WAMIT format"};
   std::string input;
   std::vector<std::string> overrides;
@@ -206,7 +253,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return job.rank() == 0 ? app.exit(e) : e.get_exit_code();
   }
-  return meshes::run_guarded("bemgen", [&] { return run(input, overrides, json, quiet); });
+  const auto body = [&] { return run(job, input, overrides, json, quiet); };
+  if (job.size() == 1) return meshes::run_guarded("bemgen", body);
+  // Under MPI every rank reads the same input, so an input error is everyone's and rank 0 says it
+  // once; anything else may have struck some ranks only, and the others would wait at the gather.
+  try {
+    return body();
+  } catch (const meshes::Error& e) {
+    if (job.rank() == 0) fmt::print(stderr, "bemgen: error: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "bemgen: rank {}: internal error: {}\n", job.rank(), e.what());
+    job.abort(2);
+  }
 }
