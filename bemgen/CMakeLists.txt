@@ -2,7 +2,7 @@
 # diffraction solver, hydrostatics, WAMIT-format output) and its CLI.
 find_package(OpenMP REQUIRED)
 add_library(bemgen src/case.cpp src/green_function.cpp src/hydrostatics.cpp src/panel_integrals.cpp src/solver.cpp
-                   src/wamit.cpp)
+                   src/wamit.cpp src/wave_table.cpp)
 target_include_directories(bemgen PUBLIC include)
 target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options lapacke openblas)
 

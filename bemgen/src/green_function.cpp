@@ -20,7 +20,7 @@ Complex e1_series(Complex z) {
     term *= -z / double(n);
     const Complex add = term / double(n);
     sum += add;
-    if (std::abs(add) < 1e-16 * std::abs(sum)) break;
+    if (std::norm(add) < 1e-32 * std::norm(sum)) break;  // |·|² avoids hypot
   }
   return -kEulerGamma - std::log(z) - sum;
 }
@@ -36,7 +36,7 @@ bool exp_e1_continued_fraction(Complex z, Complex& result) {
     c = b + a / c;
     const Complex delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) < 1e-14) {
+    if (std::norm(delta - 1.0) < 1e-28) {
       result = h;
       return true;
     }
@@ -50,7 +50,7 @@ Complex exp_e1_asymptotic(Complex z) {
   for (int n = 0; n < 60; ++n) {
     sum += term;
     const Complex next = -term * double(n + 1) / z;
-    if (std::abs(next) >= std::abs(term) || std::abs(next) < 1e-17 * std::abs(sum)) break;
+    if (std::norm(next) >= std::norm(term) || std::norm(next) < 1e-34 * std::norm(sum)) break;
     term = next;
   }
   return sum;
@@ -211,16 +211,16 @@ WaveTerm infinite_depth_wave_term(const Eigen::Vector3d& x, const Eigen::Vector3
   const Eigen::Vector2d horizontal = (x - xi).head<2>();
   const double R = horizontal.norm();
   const double X = K * R, Y = -K * (x.z() + xi.z());
-  const double rho = std::hypot(X, Y);
-  const WaveIntegrals w = wave_integrals(X, Y);
-  const double j0 = std::cyl_bessel_j(0.0, X), j1 = std::cyl_bessel_j(1.0, X), decay = std::exp(-Y);
-  // Derivatives of F: ∂F/∂Y = −F − 1/ρ, ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁ (→ 0 as X → 0).
+  const double rho = std::sqrt(X * X + Y * Y);
+  const WaveFunctions w = wave_functions(X, Y);
+  // Derivatives of F: ∂F/∂Y = −F − 1/ρ, ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁ = −X/(ρ(ρ + Y)) − F₁ (no
+  // cancellation near the free surface; → 0 as X → 0).
   const double dF_dY = -w.F - 1.0 / rho;
-  const double dF_dX = (X > 1e-12 ? -(1.0 - Y / rho) / X : 0.0) - w.F1;
+  const double dF_dX = -X / (rho * (rho + Y)) - w.F1;
   WaveTerm t;
-  t.value = 2.0 * K * w.F - Complex(0.0, 2.0 * kPi * K) * decay * j0;
-  const Complex d_dX = 2.0 * K * dF_dX + Complex(0.0, 2.0 * kPi * K) * decay * j1;
-  const Complex d_dY = 2.0 * K * dF_dY + Complex(0.0, 2.0 * kPi * K) * decay * j0;
+  t.value = Complex(2.0 * K * w.F, -2.0 * kPi * K * w.decay_j0);
+  const Complex d_dX(2.0 * K * dF_dX, 2.0 * kPi * K * w.decay_j1);
+  const Complex d_dY(2.0 * K * dF_dY, 2.0 * kPi * K * w.decay_j0);
   // X = K R ⇒ ∂X/∂x = K (x − ξ)/R; Y = −K (z + ζ) ⇒ ∂Y/∂z = −K.
   const Eigen::Vector2d dX = R > 1e-14 ? Eigen::Vector2d(K * horizontal / R) : Eigen::Vector2d::Zero();
   t.gradient << d_dX * dX.x(), d_dX * dX.y(), -K * d_dY;

@@ -86,9 +86,11 @@ Solver::Solver(BemBody body, meshes::Water water) : body_(std::move(body)), wate
 }
 
 double Solver::memory_bytes() const {
-  // Potential and normal-velocity influence of every image of the stored panels, plus one class's sum.
+  // Potential and normal-velocity influence of every image of the stored panels, plus one class's
+  // sum; and the real Rankine part of every image, kept.
   const double n = static_cast<double>(body_.panels.size());
-  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex);
+  const double images = std::ldexp(1.0, body_.symmetry.count());
+  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex) + 2.0 * images * n * n * sizeof(double);
 }
 
 namespace {
@@ -110,6 +112,15 @@ struct Reflection {
   int character(const std::array<int, 2>& signs) const { return (y ? signs[0] : 1) * (x ? signs[1] : 1); }
 };
 
+// The identity and the reflections in the planes in use.
+std::vector<Reflection> symmetry_group(const meshes::SymmetryPlanes& planes) {
+  std::vector<Reflection> group{{false, false}};
+  if (planes.xz) group.push_back({false, true});
+  if (planes.yz) group.push_back({true, false});
+  if (planes.xz && planes.yz) group.push_back({true, true});
+  return group;
+}
+
 FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
   FlatPanel image = panel;
   for (auto& v : image.vertex) v = g(v);
@@ -117,6 +128,35 @@ FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
 }
 
 }  // namespace
+
+Solver::RankineInfluence Solver::rankine_influence(double image_sign) const {
+  const auto n = static_cast<Eigen::Index>(body_.panels.size());
+  const std::vector<Reflection> group = symmetry_group(body_.symmetry);
+  RankineInfluence influence;
+  for (std::size_t e = 0; e < group.size(); ++e) {
+    Eigen::MatrixXd S(n, n), D(n, n);
+#pragma omp parallel for schedule(dynamic, 8)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const FlatPanel source = reflected(body_.panels[j], group[e]), image = mirrored(source);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Vector3d& x = body_.centroids[i];
+        const auto direct = rankine_source(source, x, e == 0 && i == j);
+        const auto mirror = rankine_source(image, x);
+        S(i, j) = direct.potential + image_sign * mirror.potential;
+        D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * mirror.gradient);
+      }
+    }
+    influence.potential.push_back(std::move(S));
+    influence.normal_velocity.push_back(std::move(D));
+  }
+  return influence;
+}
+
+const Solver::RankineInfluence& Solver::rankine_with_positive_image() const {
+  const std::lock_guard lock(rankine_mutex_);
+  if (!rankine_positive_) rankine_positive_ = std::make_unique<const RankineInfluence>(rankine_influence(1.0));
+  return *rankine_positive_;
+}
 
 FrequencyResult Solver::solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
@@ -129,45 +169,49 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   // for ω → ∞ (φ = 0 on the free surface).
   const double image_sign = problem.kind == Problem::Kind::Infinite ? -1.0 : 1.0;
 
-  std::vector<Reflection> group{{false, false}};
-  if (body_.symmetry.xz) group.push_back({false, true});
-  if (body_.symmetry.yz) group.push_back({true, false});
-  if (body_.symmetry.xz && body_.symmetry.yz) group.push_back({true, true});
+  const std::vector<Reflection> group = symmetry_group(body_.symmetry);
   const double order = static_cast<double>(group.size());
 
-  // Influence of every image of every stored panel on every stored collocation point.
-  std::vector<Eigen::MatrixXcd> potential(group.size(), Eigen::MatrixXcd(n, n)),
-      normal_velocity(group.size(), Eigen::MatrixXcd(n, n));
+  // Influence of every image of every stored panel on every stored collocation point: the Rankine
+  // part (kept between frequencies) plus the wave part.
+  RankineInfluence uncached;
+  if (image_sign < 0) uncached = rankine_influence(image_sign);
+  const RankineInfluence& rankine = image_sign < 0 ? uncached : rankine_with_positive_image();
+  std::vector<Eigen::MatrixXcd> potential(group.size()), normal_velocity(group.size());
   for (std::size_t e = 0; e < group.size(); ++e) {
+    potential[e] = rankine.potential[e].cast<Complex>();
+    normal_velocity[e] = rankine.normal_velocity[e].cast<Complex>();
+  }
+  uncached = {};
+  for (std::size_t e = 0; finite && e < group.size(); ++e) {
     const Reflection& r = group[e];
     auto& S = potential[e];
     auto& D = normal_velocity[e];
-#pragma omp parallel for schedule(dynamic, 8)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Vector3d& x = body_.centroids[i];
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const FlatPanel source = reflected(body_.panels[j], r);
-        const auto direct = rankine_source(source, x, e == 0 && i == j);
-        const auto image = rankine_source(mirrored(source), x);
-        S(i, j) = direct.potential + image_sign * image.potential;
-        D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * image.gradient);
-      }
-    }
-    if (!finite) continue;
-      // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
-      // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
-      // reversed horizontal part and the same vertical part.
-#pragma omp parallel for schedule(dynamic, 8)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = i; j < n; ++j) {
-        const auto wave = infinite_depth_wave_term(body_.centroids[i], r(body_.centroids[j]), K);
-        S(i, j) += body_.areas[j] * wave.value;
-        D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
-        if (j == i) continue;
-        Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
-        other.z() = wave.gradient.z();
-        S(j, i) += body_.areas[i] * wave.value;
-        D(j, i) += body_.areas[i] * body_.normals[j].cast<Complex>().dot(other);
+    // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
+    // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
+    // reversed horizontal part and the same vertical part. Square tiles at and above the diagonal,
+    // each also filling its transpose, keep both writes in cache.
+    constexpr Eigen::Index kTile = 64;
+    const Eigen::Index tiles = (n + kTile - 1) / kTile;
+#pragma omp parallel for collapse(2) schedule(dynamic)
+    for (Eigen::Index row_tile = 0; row_tile < tiles; ++row_tile) {
+      for (Eigen::Index column_tile = 0; column_tile < tiles; ++column_tile) {
+        if (column_tile < row_tile) continue;
+        const Eigen::Index i_end = std::min(n, (row_tile + 1) * kTile), j_end = std::min(n, (column_tile + 1) * kTile);
+        for (Eigen::Index j = column_tile * kTile; j < j_end; ++j) {
+          const Eigen::Vector3d source = r(body_.centroids[j]);
+          const Eigen::Vector3cd normal_j = body_.normals[j].cast<Complex>();
+          for (Eigen::Index i = row_tile * kTile; i < std::min(i_end, j + 1); ++i) {
+            const auto wave = infinite_depth_wave_term(body_.centroids[i], source, K);
+            S(i, j) += body_.areas[j] * wave.value;
+            D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
+            if (j == i) continue;
+            Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
+            other.z() = wave.gradient.z();
+            S(j, i) += body_.areas[i] * wave.value;
+            D(j, i) += body_.areas[i] * normal_j.dot(other);
+          }
+        }
       }
     }
   }
@@ -213,9 +257,18 @@ FrequencyResult Solver::solve(const Problem& problem) const {
       if (body_.mode_signs[j] == c) members.push_back(j);
     }
     if (members.empty() && headings == 0) continue;
-    Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(n, n), S = Eigen::MatrixXcd::Zero(n, n);
-    Eigen::MatrixXcd incident_c = Eigen::MatrixXcd::Zero(n, headings), incident_normal_c = incident_c;
-    for (std::size_t e = 0; e < group.size(); ++e) {
+    // Σ over the images of the character × their matrices (the identity's is 1); the LU overwrites
+    // D, so with a single class the assembled matrices are taken over rather than copied.
+    Eigen::MatrixXcd D, S;
+    if (classes.size() == 1) {
+      D = std::move(normal_velocity[0]);
+      S = std::move(potential[0]);
+    } else {
+      D = normal_velocity[0];
+      S = potential[0];
+    }
+    Eigen::MatrixXcd incident_c = incident[0], incident_normal_c = incident_normal[0];
+    for (std::size_t e = 1; e < group.size(); ++e) {
       const double chi = group[e].character(c);
       D += chi * normal_velocity[e];
       S += chi * potential[e];

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "bemgen/green_function.hpp"
@@ -124,6 +125,44 @@ TEST(GreenFunction, FastRuleMatchesTheAdaptiveQuadrature) {
       EXPECT_NEAR(fast.F1, exact.F1, 1e-7 * (1 + std::abs(exact.F1))) << "X " << X << " Y " << Y;
     }
   }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+// The table against the adaptive quadrature (an independent route: its own θ-substitution and
+// Gauss–Kronrod bisection) at random points of every regime: the log-singular origin, the free
+// surface Y/X → 0, the vertical X → 0, the far field beyond the switch at ρ = 40, cells' edges.
+TEST(GreenFunction, TableMatchesTheAdaptiveQuadrature) {
+  std::mt19937 random(20261213);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<std::pair<double, double>> points;
+  for (int k = 0; k < 4000; ++k) {
+    const double rho = std::pow(10.0, -6.0 + 7.8 * uniform(random));  // 1e-6 … 63
+    double angle = 0.5 * std::numbers::pi * uniform(random);
+    if (k % 4 == 1) angle = std::pow(10.0, -10.0 + 9.0 * uniform(random));                           // free surface
+    if (k % 4 == 2) angle = 0.5 * std::numbers::pi - std::pow(10.0, -10.0 + 9.0 * uniform(random));  // vertical
+    points.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
+  }
+  for (int band = 1; band <= 21; ++band) {  // both sides of every multiple of 2 in ρ (bands, ρ = 40 switch)
+    for (double side : {-1e-9, 1e-9}) {
+      for (double angle : {0.0, 1e-5, 0.03, 0.2, 0.7, 1.2, 1.5707}) {
+        const double rho = 2.0 * band + side;
+        points.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
+      }
+    }
+  }
+  double worst = 0.0, worst_bessel = 0.0;
+  for (const auto& [X, Y] : points) {
+    const auto fast = bemgen::wave_functions(X, Y);
+    const auto exact = bemgen::wave_integrals_by_quadrature(X, Y);
+    const double scale_F = std::max(1.0, std::abs(exact.F)), scale_F1 = std::max(1.0, std::abs(exact.F1));
+    worst = std::max({worst, std::abs(fast.F - exact.F) / scale_F, std::abs(fast.F1 - exact.F1) / scale_F1});
+    EXPECT_NEAR(fast.F, exact.F, 2e-8 * scale_F) << "X " << X << " Y " << Y;
+    EXPECT_NEAR(fast.F1, exact.F1, 2e-8 * scale_F1) << "X " << X << " Y " << Y;
+    const double decay = std::exp(-Y);
+    worst_bessel = std::max({worst_bessel, std::abs(fast.decay_j0 - decay * std::cyl_bessel_j(0.0, X)),
+                             std::abs(fast.decay_j1 - decay * std::cyl_bessel_j(1.0, X))});
+  }
+  EXPECT_LT(worst_bessel, 1e-8);
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 

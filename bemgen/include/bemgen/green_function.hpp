@@ -30,6 +30,17 @@ WaveIntegrals wave_integrals(double X, double Y);
 WaveIntegrals wave_integrals_by_quadrature(double X, double Y);
 WaveIntegrals wave_integrals_far_field(double X, double Y);
 
+/// F, F₁ and the two Bessel terms of the wave part together, fast (~0.05 µs): within ρ ≤ 40 from
+/// a table of piecewise polynomials built from wave_integrals on first use (thread-safe, ~0.1 s),
+/// with the logarithmic singularity at the origin subtracted analytically; the far-field series
+/// beyond. Accurate to 1e-8 relative to max(1, |F|) (tests).
+struct WaveFunctions {
+  double F = 0.0, F1 = 0.0;
+  double decay_j0 = 0.0;  ///< e^{−Y} J₀(X)
+  double decay_j1 = 0.0;  ///< e^{−Y} J₁(X)
+};
+WaveFunctions wave_functions(double X, double Y);
+
 /// The wave part of G (everything but 1/r + 1/r₁) and its gradient with respect to the field point x.
 struct WaveTerm {
   Complex value;

@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -74,12 +76,23 @@ class Solver {
   Solver(BemBody body, meshes::Water water);
   FrequencyResult solve(const Problem& problem) const;
   const BemBody& body() const { return body_; }
-  /// Bytes the dense matrices of one frequency take.
+  /// Bytes the dense matrices of one frequency take, with the Rankine part kept between frequencies.
   double memory_bytes() const;
 
  private:
+  /// The Rankine part 1/r ± 1/r₁ of the influence of every symmetry image of every stored panel
+  /// on every stored collocation point: real and independent of the frequency.
+  struct RankineInfluence {
+    std::vector<Eigen::MatrixXd> potential, normal_velocity;
+  };
+  RankineInfluence rankine_influence(double image_sign) const;
+  /// The one with + (every finite frequency and ω = 0), built by the first solve that needs it.
+  const RankineInfluence& rankine_with_positive_image() const;
+
   BemBody body_;
   meshes::Water water_;
+  mutable std::mutex rankine_mutex_;
+  mutable std::unique_ptr<const RankineInfluence> rankine_positive_;
 };
 
 }  // namespace bemgen

@@ -1,0 +1,178 @@
+// Fast F, F₁, e^{−Y}J₀(X) and e^{−Y}J₁(X) for the infinite-depth Green function (dimensionless
+// X = KR ≥ 0, Y = −K(z + ζ) ≥ 0): piecewise 2D polynomials within ρ = √(X² + Y²) ≤ 40, built once
+// from wave_integrals; the far-field series beyond.
+//
+// Why the remainders are smooth: F obeys ∂F/∂Y + F = −1/ρ, and L = ln(ρ + Y) has ∂L/∂Y = 1/ρ.
+// Integrating e^{Y}/ρ term by term (∫ Yⁿ/ρ dY = polynomial·ρ + polynomial in X²·L) gives
+// F = −e^{−Y}[J₀(X) L + ρ B(X, Y) + C(X)] with B, C power series: the L-coefficients sum to J₀(X).
+// So T₀ = F + e^{−Y}J₀(X) L and, differentiating in X, T₁ = F₁ + e^{−Y}J₁(X) L are analytic in
+// polar coordinates (ρ, θ), though not in (X, Y) at the origin (ρ is not). They are tabulated in
+// (ρ, t), t = tan(θ/2) = Y/(ρ + X) ∈ [0, 1] (analytic in θ at both ends, no atan2): bands of ρ,
+// each split in t into cells graded towards the free surface t = 0, where e^{−Y} = e^{−ρ sin θ}
+// varies on the scale 1/ρ. On every cell a tensor Chebyshev interpolant, stored as monomials in
+// the cell's local coordinates.
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "bemgen/green_function.hpp"
+
+namespace bemgen {
+
+namespace {
+
+constexpr int kDegree = 9;  // per direction
+constexpr int kNodes = kDegree + 1;
+constexpr double kTableRadius = 40.0;  // the far-field switch of wave_integrals
+constexpr double kBandWidth = 2.0;     // in ρ: ~2 rad of the e^{±iX} oscillation per band
+
+using Values = std::array<double, 4>;  // T₀, T₁, e^{−Y}J₀, e^{−Y}J₁
+
+Values tabulated_functions(double rho, double t) {
+  const double cos_theta = (1 - t * t) / (1 + t * t), sin_theta = 2 * t / (1 + t * t);
+  const double X = rho * cos_theta, Y = rho * sin_theta;
+  const WaveIntegrals w = wave_integrals(X, Y);
+  const double decay = std::exp(-Y), j0 = decay * std::cyl_bessel_j(0.0, X), j1 = decay * std::cyl_bessel_j(1.0, X);
+  const double log_term = std::log(rho + Y);
+  return {w.F + j0 * log_term, w.F1 + j1 * log_term, j0, j1};
+}
+
+// Monomial coefficients of the Chebyshev polynomials: T_j(u) = Σ_m chebyshev_monomials[j][m] u^m.
+std::array<std::array<double, kNodes>, kNodes> chebyshev_monomials() {
+  std::array<std::array<double, kNodes>, kNodes> a{};
+  a[0][0] = 1.0;
+  if (kNodes > 1) a[1][1] = 1.0;
+  for (int j = 2; j < kNodes; ++j) {
+    for (int m = 0; m < kNodes; ++m) a[j][m] = (m > 0 ? 2.0 * a[j - 1][m - 1] : 0.0) - a[j - 2][m];
+  }
+  return a;
+}
+
+struct Cell {
+  double t_low = 0.0, t_high = 0.0;
+  std::array<Values, kNodes * kNodes> coefficients{};  // [m·kNodes + n]: u^m v^n
+};
+
+class WaveTable {
+ public:
+  WaveTable() {
+    for (double rho_low = 0.0; rho_low < kTableRadius - 1e-9; rho_low += kBandWidth) {
+      const double rho_high = rho_low + kBandWidth;
+      Band band{rho_low, rho_high, cells_.size(), 0};
+      // First cell ~2.5 decay lengths of e^{−2ρt} wide, then wider by 1.5 each.
+      double width = std::min(0.25, 1.25 / rho_high), edge = 0.0;
+      while (edge < 1.0) {
+        double next = edge + width;
+        if (next > 1.0 - 0.5 * width) next = 1.0;
+        Cell c;
+        c.t_low = edge;
+        c.t_high = next;
+        cells_.push_back(c);
+        edge = next;
+        width *= 1.5;
+      }
+      band.cell_count = cells_.size() - band.first_cell;
+      bands_.push_back(band);
+    }
+    for (const Band& band : bands_) {
+#pragma omp parallel for schedule(dynamic)
+      for (std::size_t k = band.first_cell; k < band.first_cell + band.cell_count; ++k) fit(band, cells_[k]);
+    }
+  }
+
+  WaveFunctions operator()(double X, double Y) const {
+    const double rho = std::sqrt(X * X + Y * Y);
+    const double t = Y / (rho + X);
+    const Band& band = bands_[std::min(static_cast<std::size_t>(rho / kBandWidth), bands_.size() - 1)];
+    std::size_t k = band.first_cell;
+    while (k + 1 < band.first_cell + band.cell_count && t >= cells_[k].t_high) ++k;
+    const Cell& c = cells_[k];
+    const double u = (2.0 * rho - band.rho_low - band.rho_high) / (band.rho_high - band.rho_low);
+    const double v = (2.0 * t - c.t_low - c.t_high) / (c.t_high - c.t_low);
+    // Σ_m u^m Σ_n v^n a_mn with the powers of v once: independent rows, short dependency chains.
+    std::array<double, kNodes> v_power;
+    v_power[0] = 1.0;
+    for (int n = 1; n < kNodes; ++n) v_power[n] = v_power[n - 1] * v;
+    Values sum{};
+    for (int m = kDegree; m >= 0; --m) {
+      Values row{};
+      for (int n = 0; n < kNodes; ++n) {
+        const Values& a = c.coefficients[m * kNodes + n];
+        for (int f = 0; f < 4; ++f) row[f] += a[f] * v_power[n];
+      }
+      for (int f = 0; f < 4; ++f) sum[f] = sum[f] * u + row[f];
+    }
+    const double log_term = std::log(rho + Y);
+    return {sum[0] - sum[2] * log_term, sum[1] - sum[3] * log_term, sum[2], sum[3]};
+  }
+
+ private:
+  struct Band {
+    double rho_low, rho_high;
+    std::size_t first_cell, cell_count;
+  };
+
+  // Chebyshev interpolation at the (kNodes)² first-kind nodes, then the change to monomials.
+  static void fit(const Band& band, Cell& cell) {
+    std::array<double, kNodes> node;
+    for (int a = 0; a < kNodes; ++a) node[a] = std::cos(std::numbers::pi * (a + 0.5) / kNodes);
+    std::array<Values, kNodes * kNodes> samples;
+    for (int a = 0; a < kNodes; ++a) {
+      for (int b = 0; b < kNodes; ++b) {
+        const double rho = 0.5 * (band.rho_low + band.rho_high) + 0.5 * (band.rho_high - band.rho_low) * node[a];
+        const double t = 0.5 * (cell.t_low + cell.t_high) + 0.5 * (cell.t_high - cell.t_low) * node[b];
+        samples[a * kNodes + b] = tabulated_functions(rho, t);
+      }
+    }
+    // cosine[i][a] = T_i(node_a)
+    std::array<std::array<double, kNodes>, kNodes> cosine;
+    for (int i = 0; i < kNodes; ++i) {
+      for (int a = 0; a < kNodes; ++a) cosine[i][a] = std::cos(std::numbers::pi * i * (a + 0.5) / kNodes);
+    }
+    std::array<Values, kNodes * kNodes> chebyshev{};
+    for (int i = 0; i < kNodes; ++i) {
+      for (int j = 0; j < kNodes; ++j) {
+        const double scale = (i == 0 ? 1.0 : 2.0) * (j == 0 ? 1.0 : 2.0) / (kNodes * kNodes);
+        for (int a = 0; a < kNodes; ++a) {
+          for (int b = 0; b < kNodes; ++b) {
+            const double weight = scale * cosine[i][a] * cosine[j][b];
+            for (int f = 0; f < 4; ++f) chebyshev[i * kNodes + j][f] += weight * samples[a * kNodes + b][f];
+          }
+        }
+      }
+    }
+    static const auto monomials = chebyshev_monomials();
+    cell.coefficients = {};
+    for (int i = 0; i < kNodes; ++i) {
+      for (int j = 0; j < kNodes; ++j) {
+        for (int m = 0; m <= i; ++m) {
+          for (int n = 0; n <= j; ++n) {
+            const double weight = monomials[i][m] * monomials[j][n];
+            if (weight == 0.0) continue;
+            for (int f = 0; f < 4; ++f) cell.coefficients[m * kNodes + n][f] += weight * chebyshev[i * kNodes + j][f];
+          }
+        }
+      }
+    }
+  }
+
+  std::vector<Band> bands_;
+  std::vector<Cell> cells_;
+};
+
+}  // namespace
+
+WaveFunctions wave_functions(double X, double Y) {
+  if (X * X + Y * Y > kTableRadius * kTableRadius) {
+    const WaveIntegrals w = wave_integrals_far_field(X, Y);
+    // Below Y = 40 the e^{−Y} terms are < 1e-17, far under the series' 1/ρ: not worth the Bessel functions.
+    if (Y > 40.0) return {w.F, w.F1, 0.0, 0.0};
+    const double decay = std::exp(-Y);
+    return {w.F, w.F1, decay * std::cyl_bessel_j(0.0, X), decay * std::cyl_bessel_j(1.0, X)};
+  }
+  static const WaveTable table;
+  return table(X, Y);
+}
+
+}  // namespace bemgen
