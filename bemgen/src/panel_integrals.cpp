@@ -1,8 +1,11 @@
 #include "bemgen/panel_integrals.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace bemgen {
 
@@ -43,6 +46,57 @@ SourceIntegral rankine_source(const FlatPanel& panel, const Eigen::Vector3d& x, 
   result.potential = potential;
   result.gradient = gradient;
   return result;
+}
+
+PanelMoments panel_moments(const FlatPanel& panel) {
+  const auto& v = panel.vertex;
+  PanelMoments m;
+  for (int k = 1; k + 1 < panel.vertex_count; ++k) {
+    const double a = 0.5 * (v[k] - v[0]).cross(v[k + 1] - v[0]).norm();
+    m.area += a;
+    m.centroid += a * (v[0] + v[k] + v[k + 1]) / 3.0;
+  }
+  m.centroid /= m.area;
+  // Second and third moments over the fan triangles by Strang & Fix's 4-point rule, exact for cubics:
+  // the centroid with weight −27/48, the points (3/5, 1/5, 1/5) with 25/48.
+  for (int k = 1; k + 1 < panel.vertex_count; ++k) {
+    const double a = 0.5 * (v[k] - v[0]).cross(v[k + 1] - v[0]).norm();
+    const Eigen::Vector3d p0 = v[0] - m.centroid, p1 = v[k] - m.centroid, p2 = v[k + 1] - m.centroid;
+    const std::array<std::pair<Eigen::Vector3d, double>, 4> rule{{{(p0 + p1 + p2) / 3.0, -27.0 / 48.0},
+                                                                  {0.6 * p0 + 0.2 * (p1 + p2), 25.0 / 48.0},
+                                                                  {0.6 * p1 + 0.2 * (p0 + p2), 25.0 / 48.0},
+                                                                  {0.6 * p2 + 0.2 * (p0 + p1), 25.0 / 48.0}}};
+    for (const auto& [p, weight] : rule) {
+      const Eigen::Matrix3d pp = p * p.transpose();
+      m.second += a * weight * pp;
+      for (int j = 0; j < 3; ++j) m.third[j] += a * weight * p[j] * pp;
+    }
+  }
+  for (int k = 0; k < panel.vertex_count; ++k) m.radius = std::max(m.radius, (v[k] - m.centroid).norm());
+  return m;
+}
+
+SourceIntegral rankine_source_expanded(const PanelMoments& moments, const Eigen::Vector3d& x) {
+  // 1/|r − p| = Σ (−p·∇)ⁿ/n! (1/r), r = x − c, integrated over the panel: the n = 1 term vanishes
+  // about the centroid; ∂ₖ∂ₗ(1/r) = (3rₖrₗ − r²δₖₗ)/r⁵,
+  // ∂ₖ∂ₗ∂ₘ(1/r) = −15rₖrₗrₘ/r⁷ + 3(δₖₗrₘ + δₖₘrₗ + δₗₘrₖ)/r⁵.
+  const Eigen::Vector3d r = x - moments.centroid;
+  const double r2 = r.squaredNorm(), inverse = 1.0 / std::sqrt(r2);
+  const double inverse3 = inverse / r2, inverse5 = inverse3 / r2, inverse7 = inverse5 / r2;
+  const Eigen::Vector3d Mr = moments.second * r;
+  const double rMr = r.dot(Mr), trace = moments.second.trace();
+  Eigen::Vector3d Trr, t;  // Tⱼₖₗ rₖ rₗ and the trace vector Tₖₖⱼ
+  for (int j = 0; j < 3; ++j) {
+    Trr[j] = r.dot(moments.third[j] * r);
+    t[j] = moments.third[j].trace();
+  }
+  const double Trrr = r.dot(Trr), tr = t.dot(r);
+  SourceIntegral s;
+  s.potential =
+      moments.area * inverse + 0.5 * (3.0 * rMr - r2 * trace) * inverse5 + 2.5 * Trrr * inverse7 - 1.5 * tr * inverse5;
+  s.gradient = -moments.area * inverse3 * r + 3.0 * inverse5 * Mr + (1.5 * trace - 7.5 * rMr / r2) * inverse5 * r +
+               7.5 * inverse7 * Trr - 17.5 * Trrr * inverse7 / r2 * r - 1.5 * inverse5 * t + 7.5 * tr * inverse7 * r;
+  return s;
 }
 
 FlatPanel mirrored(const FlatPanel& panel) {

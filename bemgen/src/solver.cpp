@@ -135,13 +135,21 @@ Solver::RankineInfluence Solver::rankine_influence(double image_sign) const {
   RankineInfluence influence;
   for (std::size_t e = 0; e < group.size(); ++e) {
     Eigen::MatrixXd S(n, n), D(n, n);
+    // Exact integrals near a panel, its multipole expansion (1e-5) beyond kRankineExpansionRadii.
 #pragma omp parallel for schedule(dynamic, 8)
     for (Eigen::Index j = 0; j < n; ++j) {
       const FlatPanel source = reflected(body_.panels[j], group[e]), image = mirrored(source);
+      const PanelMoments source_moments = panel_moments(source), image_moments = panel_moments(image);
+      const auto integral = [](const FlatPanel& panel, const PanelMoments& moments, const Eigen::Vector3d& x,
+                               bool on_panel) {
+        const double far = kRankineExpansionRadii * moments.radius;
+        return !on_panel && (x - moments.centroid).squaredNorm() > far * far ? rankine_source_expanded(moments, x)
+                                                                             : rankine_source(panel, x, on_panel);
+      };
       for (Eigen::Index i = 0; i < n; ++i) {
         const Eigen::Vector3d& x = body_.centroids[i];
-        const auto direct = rankine_source(source, x, e == 0 && i == j);
-        const auto mirror = rankine_source(image, x);
+        const auto direct = integral(source, source_moments, x, e == 0 && i == j);
+        const auto mirror = integral(image, image_moments, x, false);
         S(i, j) = direct.potential + image_sign * mirror.potential;
         D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * mirror.gradient);
       }
@@ -179,14 +187,17 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   const RankineInfluence& rankine = image_sign < 0 ? uncached : rankine_with_positive_image();
   std::vector<Eigen::MatrixXcd> potential(group.size()), normal_velocity(group.size());
   for (std::size_t e = 0; e < group.size(); ++e) {
-    potential[e] = rankine.potential[e].cast<Complex>();
-    normal_velocity[e] = rankine.normal_velocity[e].cast<Complex>();
-  }
-  uncached = {};
-  for (std::size_t e = 0; finite && e < group.size(); ++e) {
+    const Eigen::MatrixXd &S_rankine = rankine.potential[e], &D_rankine = rankine.normal_velocity[e];
+    if (!finite) {
+      potential[e] = S_rankine.cast<Complex>();
+      normal_velocity[e] = D_rankine.cast<Complex>();
+      continue;
+    }
     const Reflection& r = group[e];
     auto& S = potential[e];
     auto& D = normal_velocity[e];
+    S.resize(n, n);
+    D.resize(n, n);
     // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
     // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
     // reversed horizontal part and the same vertical part. Square tiles at and above the diagonal,
@@ -203,18 +214,19 @@ FrequencyResult Solver::solve(const Problem& problem) const {
           const Eigen::Vector3cd normal_j = body_.normals[j].cast<Complex>();
           for (Eigen::Index i = row_tile * kTile; i < std::min(i_end, j + 1); ++i) {
             const auto wave = infinite_depth_wave_term(body_.centroids[i], source, K);
-            S(i, j) += body_.areas[j] * wave.value;
-            D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
+            S(i, j) = S_rankine(i, j) + body_.areas[j] * wave.value;
+            D(i, j) = D_rankine(i, j) + body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
             if (j == i) continue;
             Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
             other.z() = wave.gradient.z();
-            S(j, i) += body_.areas[i] * wave.value;
-            D(j, i) += body_.areas[i] * normal_j.dot(other);
+            S(j, i) = S_rankine(j, i) + body_.areas[i] * wave.value;
+            D(j, i) = D_rankine(j, i) + body_.areas[i] * normal_j.dot(other);
           }
         }
       }
     }
   }
+  uncached = {};  // ω = ∞ only: not needed past the assembly
   const auto assembled = std::chrono::steady_clock::now();
 
   const auto modes = static_cast<Eigen::Index>(body_.modes.size());

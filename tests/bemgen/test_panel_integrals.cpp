@@ -74,4 +74,46 @@ TEST(PanelIntegrals, TrianglesAndOrientation) {
   EXPECT_NEAR(bemgen::rankine_source(t, far).potential, 0.5 / (far - c).norm(), 1e-5);  // + O((L/R)²)
 }
 
+TEST(PanelIntegrals, MomentsOfASquare) {
+  // Side a: ∫ x² dS = ∫ y² dS = a⁴/12, no product moments, centroid at the centre.
+  const auto m = bemgen::panel_moments(square(2.0));
+  EXPECT_NEAR(m.area, 4.0, 1e-14);
+  EXPECT_LT((m.centroid - Eigen::Vector3d(0, 0, -1)).norm(), 1e-14);
+  EXPECT_LT((m.second - Eigen::Vector3d(16.0 / 12, 16.0 / 12, 0).asDiagonal().toDenseMatrix()).norm(), 1e-13);
+  EXPECT_NEAR(m.radius, std::sqrt(2.0), 1e-14);
+  for (const auto& t : m.third) EXPECT_LT(t.norm(), 1e-13);  // centrally symmetric
+}
+
+// The far-field expansion against the exact integrals beyond kRankineExpansionRadii, in every
+// direction, for a skewed quadrilateral, a trapezoid and a triangle (nonzero third moments):
+// within 1e-5, potential and gradient.
+TEST(PanelIntegrals, ExpansionMatchesTheExactIntegralFarAway) {
+  bemgen::FlatPanel skewed, trapezoid, triangle;
+  const Eigen::Vector3d origin(0, 0, -1), e1 = Eigen::Vector3d(1, 0.1, -0.2).normalized();
+  const Eigen::Vector3d e2 = Eigen::Vector3d(0.3, 1, -0.4).cross(e1).cross(e1).normalized();
+  skewed.vertex = {origin, origin + 1.2 * e1 + 0.1 * e2, origin + 1.0 * e1 + 0.9 * e2, origin - 0.1 * e1 + 0.8 * e2};
+  trapezoid.vertex = {Eigen::Vector3d(0, 0, -2), Eigen::Vector3d(1, 0, -2), Eigen::Vector3d(0.7, 0, -1),
+                      Eigen::Vector3d(0.3, 0, -1)};
+  triangle.vertex_count = 3;
+  triangle.vertex = {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(0, 1, -1.5),
+                     Eigen::Vector3d::Zero()};
+  double worst = 0.0;
+  for (const auto& panel : {skewed, trapezoid, triangle}) {
+    const auto m = bemgen::panel_moments(panel);
+    for (double radii : {bemgen::kRankineExpansionRadii, 20.0, 40.0}) {
+      for (int k = 0; k < 200; ++k) {  // a spiral of directions over the sphere
+        const double z = -1.0 + (k + 0.5) / 100.0, phi = k * 2.399963;
+        const Eigen::Vector3d direction(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+        const Eigen::Vector3d x = m.centroid + radii * m.radius * direction;
+        const auto exact = bemgen::rankine_source(panel, x), expanded = bemgen::rankine_source_expanded(m, x);
+        const double error = std::max(std::abs(expanded.potential - exact.potential) / exact.potential,
+                                      (expanded.gradient - exact.gradient).norm() / exact.gradient.norm());
+        worst = std::max(worst, error);
+        EXPECT_LT(error, 1e-5) << radii << " radii, direction " << direction.transpose();
+      }
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
 }  // namespace

@@ -25,6 +25,24 @@ struct SourceIntegral {
 /// itself and the gradient is the limit from the side the normal points to (n·∇Φ = −2π).
 SourceIntegral rankine_source(const FlatPanel& panel, const Eigen::Vector3d& x, bool on_panel = false);
 
+/// Area, centroid c, radius (largest vertex distance from c), second moments M = ∫ p pᵀ dS and
+/// third moments T[j] = ∫ pⱼ p pᵀ dS (p = ξ − c) of a panel, for its far-field expansion.
+struct PanelMoments {
+  double area = 0.0, radius = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  std::array<Eigen::Matrix3d, 3> third{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+};
+PanelMoments panel_moments(const FlatPanel& panel);
+
+/// Beyond this many panel radii from the centroid the expansion below replaces the exact integral.
+constexpr double kRankineExpansionRadii = 14.0;
+/// ∫ dS/|x − ξ| and its x-gradient by the Taylor expansion about the centroid to the third moments:
+///   Φ ≈ A/r + (3 rᵀM r − r² tr M)/(2r⁵) + (5/2) T(r, r, r)/r⁷ − (3/2) Tₖₖⱼ rⱼ/r⁵,  r = x − c.
+/// The first neglected term is of order (radius/r)⁴ relative to A/r: < 1e-5 beyond
+/// kRankineExpansionRadii, potential and gradient (tests).
+SourceIntegral rankine_source_expanded(const PanelMoments& moments, const Eigen::Vector3d& x);
+
 /// The panel mirrored in the free surface z = 0.
 FlatPanel mirrored(const FlatPanel& panel);
 
