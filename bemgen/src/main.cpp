@@ -1,6 +1,7 @@
 // bemgen: added mass, damping, exciting forces and hydrostatics of a substructure's modes by our own
 // low-order panel method, written as a WAMIT database (.1 .3 .hst) with a YAML sidecar.
 #include <fmt/format.h>
+#include <malloc.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -191,6 +192,10 @@ int run(const std::string& input, const std::vector<std::string>& overrides, boo
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every frequency allocates the same dense matrices (tens of MB each): keep them in the heap
+  // instead of fresh mmaps, so later frequencies reuse the pages rather than fault them in again.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"bemgen: added mass, damping, exciting forces and hydrostatics in WAMIT format"};
   std::string input;
   std::vector<std::string> overrides;
