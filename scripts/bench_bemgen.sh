@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # bemgen benchmark (Release build): seconds per frequency vs panel count for the WindWEC pitching
 # substructure (6 rigid + 1 hinge mode, 4 headings, deep water), with the share of assembly
-# (influence matrices) and solve (LU, back-substitution, forces). Usage: scripts/bench_bemgen.sh
+# (influence matrices) and solve (LU, back-substitution, forces), and the second frequency alone
+# (the first also builds the frequency-independent Rankine part, kept for the others, as in a
+# sweep). Usage: scripts/bench_bemgen.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-printf '%8s %8s %9s %12s %12s %12s\n' panels solved symmetry "s/frequency" assembly solve
+printf '%8s %8s %9s %12s %12s %12s %12s\n' panels solved symmetry "s/frequency" assembly solve "2nd freq"
 # Platform and float panel sizes for ~500, 1,000, 2,000 and 4,000 panels; the whole mesh, then the
 # half mesh with the xz plane.
 for sizes in "4.0 1.2" "2.7 0.85" "1.8 0.6" "1.25 0.42"; do
@@ -34,7 +36,7 @@ import json, re, sys
 mesh = json.load(open(sys.argv[1]))
 rows = [tuple(map(float, m)) for m in re.findall(r"assembly ([0-9.]+) s, solve ([0-9.]+) s", open(sys.argv[2]).read())]
 a = sum(r[0] for r in rows) / len(rows); s = sum(r[1] for r in rows) / len(rows)
-print(f"{mesh['panels']:8d} {mesh['stored_panels']:8d} {mesh['symmetry']:>9} {a + s:12.2f} {a:12.2f} {s:12.2f}")
+print(f"{mesh['panels']:8d} {mesh['stored_panels']:8d} {mesh['symmetry']:>9} {a + s:12.2f} {a:12.2f} {s:12.2f} {sum(rows[1]):12.2f}")
 PY
  done
 done

@@ -291,14 +291,18 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     Eigen::MatrixXcd rhs(n, m + headings);
     for (Eigen::Index k = 0; k < m; ++k) rhs.col(k) = body_.mode_normals.col(members[k]).cast<Complex>();
     rhs.rightCols(headings) = -incident_normal_c / order;  // this class's part of −∂φ_I/∂n
-    // Dense complex LU through LAPACK (OpenBLAS): one factorization for every mode and heading.
+    // Dense complex LU through LAPACK (OpenBLAS), one factorization for every mode and heading: in
+    // single precision, at twice the speed, refined to the double-precision solution by iterating on
+    // the double-precision residual (zcgesv; it falls back to a double LU should that not converge).
     std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
     const auto lapack_n = static_cast<lapack_int>(n);
-    if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, lapack_n, lapack_n, D.data(), lapack_n, pivots.data()) != 0) {
+    Eigen::MatrixXcd solution(n, rhs.cols());
+    lapack_int iterations = 0;
+    if (LAPACKE_zcgesv(LAPACK_COL_MAJOR, lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
+                       pivots.data(), rhs.data(), lapack_n, solution.data(), lapack_n, &iterations) != 0) {
       throw std::runtime_error("the influence matrix is singular");
     }
-    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
-                   pivots.data(), rhs.data(), lapack_n);
+    rhs = std::move(solution);
     const Eigen::MatrixXcd phi = S * rhs;
     // ∬ over the whole body = |G| × the stored panels for functions of the same class.
     for (Eigen::Index k = 0; k < m; ++k) {

@@ -5,7 +5,8 @@
 // The sign of the imaginary part makes waves radiate outwards for e^{iωt} (damping ≥ 0).
 // F is evaluated from   F = (2/π) ∫₀^{π/2} Re w dθ,   F₁ = (2/π) ∫₀^{π/2} cos θ Im w dθ,
 // w = e^{z} (E₁(z) + iπ), z = −Y + iX cos θ, where F₁ = PV ∫ e^{−tY} J₁(tX)/(t − 1) dt gives ∂F/∂X;
-// far away (ρ = √(X² + Y²) large) by the asymptotic series of the same integral.
+// far away (ρ = √(X² + Y²) large) by the asymptotic series of the same integral. The solver reads
+// F and F₁ from a table built once from these (wave_functions, src/wave_table.cpp).
 #pragma once
 
 #include <Eigen/Core>
