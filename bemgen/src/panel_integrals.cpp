@@ -16,31 +16,39 @@ SourceIntegral rankine_source(const FlatPanel& panel, const Eigen::Vector3d& x, 
   for (int k = 1; k + 1 < n; ++k) area_vector += (v[k] - v[0]).cross(v[k + 1] - v[0]);
   const Eigen::Vector3d normal = area_vector.normalized();
   SourceIntegral result;
+  // Vectors and distances from x to the vertices, shared by the solid angle and the edge terms.
+  std::array<Eigen::Vector3d, 4> to_vertex{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                           Eigen::Vector3d::Zero()};
+  std::array<double, 4> distance{};
+  for (int k = 0; k < n; ++k) {
+    to_vertex[k] = v[k] - x;
+    distance[k] = to_vertex[k].norm();
+  }
   double solid_angle = 0.0;
   if (on_panel) {
     solid_angle = 2.0 * std::numbers::pi;
   } else {
     // Van Oosterom & Strackee: each fan triangle's solid angle from x, signed like h.
     for (int k = 1; k + 1 < n; ++k) {
-      const Eigen::Vector3d a = v[0] - x, b = v[k] - x, c = v[k + 1] - x;
-      const double la = a.norm(), lb = b.norm(), lc = c.norm();
+      const Eigen::Vector3d &a = to_vertex[0], &b = to_vertex[k], &c = to_vertex[k + 1];
+      const double la = distance[0], lb = distance[k], lc = distance[k + 1];
       const double numerator = a.dot(b.cross(c));
       const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
       solid_angle -= 2.0 * std::atan2(numerator, denominator);
     }
   }
-  const double h = (x - v[0]).dot(normal);
+  const double h = -to_vertex[0].dot(normal);
   double potential = -h * solid_angle;
   Eigen::Vector3d gradient = -normal * solid_angle;
   for (int k = 0; k < n; ++k) {
-    const Eigen::Vector3d& a = v[k];
-    const Eigen::Vector3d& b = v[(k + 1) % n];
-    const double s = (b - a).norm();
+    const int next = (k + 1) % n;
+    const Eigen::Vector3d edge = v[next] - v[k];
+    const double s = edge.norm();
     if (s == 0.0) continue;
-    const Eigen::Vector3d m = ((b - a) / s).cross(normal);
-    const double ra = (x - a).norm(), rb = (x - b).norm();
+    const Eigen::Vector3d m = (edge / s).cross(normal);
+    const double ra = distance[k], rb = distance[next];
     const double q = std::log((ra + rb + s) / std::max(ra + rb - s, 1e-300));
-    potential += (a - x).dot(m) * q;
+    potential += to_vertex[k].dot(m) * q;
     gradient -= m * q;
   }
   result.potential = potential;

@@ -185,6 +185,7 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   RankineInfluence uncached;
   if (image_sign < 0) uncached = rankine_influence(image_sign);
   const RankineInfluence& rankine = image_sign < 0 ? uncached : rankine_with_positive_image();
+  if (finite) build_wave_table();
   std::vector<Eigen::MatrixXcd> potential(group.size()), normal_velocity(group.size());
   for (std::size_t e = 0; e < group.size(); ++e) {
     const Eigen::MatrixXd &S_rankine = rankine.potential[e], &D_rankine = rankine.normal_velocity[e];

@@ -75,10 +75,10 @@ class WaveTable {
       band.cell_count = cells_.size() - band.first_cell;
       bands_.push_back(band);
     }
-    for (const Band& band : bands_) {
+    std::vector<std::size_t> band_of_cell;
+    for (std::size_t b = 0; b < bands_.size(); ++b) band_of_cell.insert(band_of_cell.end(), bands_[b].cell_count, b);
 #pragma omp parallel for schedule(dynamic)
-      for (std::size_t k = band.first_cell; k < band.first_cell + band.cell_count; ++k) fit(band, cells_[k]);
-    }
+    for (std::size_t k = 0; k < cells_.size(); ++k) fit(bands_[band_of_cell[k]], cells_[k]);
   }
 
   WaveFunctions operator()(double X, double Y) const {
@@ -161,18 +161,24 @@ class WaveTable {
   std::vector<Cell> cells_;
 };
 
+const WaveTable& wave_table() {
+  static const WaveTable table;
+  return table;
+}
+
 }  // namespace
+
+void build_wave_table() { wave_table(); }
 
 WaveFunctions wave_functions(double X, double Y) {
   if (X * X + Y * Y > kTableRadius * kTableRadius) {
     const WaveIntegrals w = wave_integrals_far_field(X, Y);
-    // Below Y = 40 the e^{−Y} terms are < 1e-17, far under the series' 1/ρ: not worth the Bessel functions.
+    // Beyond Y = 40 the e^{−Y} terms are < 1e-17, far under the series' 1/ρ: not worth the Bessel functions.
     if (Y > 40.0) return {w.F, w.F1, 0.0, 0.0};
     const double decay = std::exp(-Y);
     return {w.F, w.F1, decay * std::cyl_bessel_j(0.0, X), decay * std::cyl_bessel_j(1.0, X)};
   }
-  static const WaveTable table;
-  return table(X, Y);
+  return wave_table()(X, Y);
 }
 
 }  // namespace bemgen

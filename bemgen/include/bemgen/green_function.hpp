@@ -41,6 +41,9 @@ struct WaveFunctions {
   double decay_j1 = 0.0;  ///< e^{−Y} J₁(X)
 };
 WaveFunctions wave_functions(double X, double Y);
+/// Builds that table now if not yet built: outside a parallel region its construction runs on
+/// every OpenMP thread (on first use inside one, on one thread while the others wait).
+void build_wave_table();
 
 /// The wave part of G (everything but 1/r + 1/r₁) and its gradient with respect to the field point x.
 struct WaveTerm {
