@@ -7,10 +7,12 @@
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
+#include <sys/mman.h>
 
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 #include "meshes/error.hpp"
@@ -121,6 +123,17 @@ std::vector<Reflection> symmetry_group(const meshes::SymmetryPlanes& planes) {
   return group;
 }
 
+// A dense matrix of tens of MB, allocated and not yet touched: ask for transparent huge pages, so
+// that touching it the first time costs one page fault per 2 MB instead of one per 4 kB (in a
+// virtual machine those faults took more time than the whole wave part of a frequency).
+template <typename Matrix>
+void prefer_huge_pages(Matrix& m) {
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(m.data()) + huge - 1) & ~(huge - 1);
+  const auto end = reinterpret_cast<std::uintptr_t>(m.data() + m.size()) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
   FlatPanel image = panel;
   for (auto& v : image.vertex) v = g(v);
@@ -135,6 +148,8 @@ Solver::RankineInfluence Solver::rankine_influence(double image_sign) const {
   RankineInfluence influence;
   for (std::size_t e = 0; e < group.size(); ++e) {
     Eigen::MatrixXd S(n, n), D(n, n);
+    prefer_huge_pages(S);
+    prefer_huge_pages(D);
     // Exact integrals near a panel, its multipole expansion (1e-5) beyond kRankineExpansionRadii.
 #pragma omp parallel for schedule(dynamic, 8)
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -199,6 +214,8 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     auto& D = normal_velocity[e];
     S.resize(n, n);
     D.resize(n, n);
+    prefer_huge_pages(S);
+    prefer_huge_pages(D);
     // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
     // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
     // reversed horizontal part and the same vertical part. Square tiles at and above the diagonal,
@@ -277,6 +294,10 @@ FrequencyResult Solver::solve(const Problem& problem) const {
       D = std::move(normal_velocity[0]);
       S = std::move(potential[0]);
     } else {
+      D.resize(n, n);
+      S.resize(n, n);
+      prefer_huge_pages(D);
+      prefer_huge_pages(S);
       D = normal_velocity[0];
       S = potential[0];
     }
@@ -297,10 +318,14 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     // the double-precision residual (zcgesv; it falls back to a double LU should that not converge).
     std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
     const auto lapack_n = static_cast<lapack_int>(n);
-    Eigen::MatrixXcd solution(n, rhs.cols());
+    Eigen::MatrixXcd solution(n, rhs.cols()), work(n, rhs.cols());
+    Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic> single(n, n + rhs.cols());
+    prefer_huge_pages(single);
+    Eigen::VectorXd real_work(n);
     lapack_int iterations = 0;
-    if (LAPACKE_zcgesv(LAPACK_COL_MAJOR, lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
-                       pivots.data(), rhs.data(), lapack_n, solution.data(), lapack_n, &iterations) != 0) {
+    if (LAPACKE_zcgesv_work(LAPACK_COL_MAJOR, lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
+                            pivots.data(), rhs.data(), lapack_n, solution.data(), lapack_n, work.data(), single.data(),
+                            real_work.data(), &iterations) != 0) {
       throw std::runtime_error("the influence matrix is singular");
     }
     rhs = std::move(solution);

@@ -1,5 +1,6 @@
 // The infinite-depth Green function against independent routes: tabulated values of E₁, a direct
-// principal-value quadrature of the defining integral, the far-field series, finite differences.
+// principal-value quadrature of the defining integral, the far-field series, finite differences; the
+// table the solver reads against the adaptive quadrature.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
-// Exact Rankine panel integrals against closed forms and brute-force quadrature.
+// Exact Rankine panel integrals against closed forms and brute-force quadrature; their multipole
+// expansion against the exact integrals.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
