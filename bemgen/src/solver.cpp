@@ -89,10 +89,11 @@ Solver::Solver(BemBody body, meshes::Water water) : body_(std::move(body)), wate
 
 double Solver::memory_bytes() const {
   // Potential and normal-velocity influence of every image of the stored panels, plus one class's
-  // sum; and the real Rankine part of every image, kept.
+  // sum; the real Rankine part of every image, kept; the single-precision copy the LU works on.
   const double n = static_cast<double>(body_.panels.size());
   const double images = std::ldexp(1.0, body_.symmetry.count());
-  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex) + 2.0 * images * n * n * sizeof(double);
+  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex) + 2.0 * images * n * n * sizeof(double) +
+         n * n * sizeof(std::complex<float>);
 }
 
 namespace {

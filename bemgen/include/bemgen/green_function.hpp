@@ -31,10 +31,10 @@ WaveIntegrals wave_integrals(double X, double Y);
 WaveIntegrals wave_integrals_by_quadrature(double X, double Y);
 WaveIntegrals wave_integrals_far_field(double X, double Y);
 
-/// F, F₁ and the two Bessel terms of the wave part together, fast (~0.05 µs): within ρ ≤ 40 from
-/// a table of piecewise polynomials built from wave_integrals on first use (thread-safe, ~0.1 s),
+/// F, F₁ and the two Bessel terms of the wave part together, fast (~0.08 µs): within ρ ≤ 40 from
+/// a table of piecewise polynomials built from wave_integrals on first use (thread-safe, ~0.3 s CPU),
 /// with the logarithmic singularity at the origin subtracted analytically; the far-field series
-/// beyond. Accurate to 1e-8 relative to max(1, |F|) (tests).
+/// beyond. Within 2e-8 of max(1, |F|) (tests; 1.1e-8 measured).
 struct WaveFunctions {
   double F = 0.0, F1 = 0.0;
   double decay_j0 = 0.0;  ///< e^{−Y} J₀(X)
