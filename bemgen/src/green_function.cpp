@@ -123,10 +123,14 @@ WaveIntegrals wave_integrals_far_field(double X, double Y) {
     dp_prev = dp;
     dp = dp_next;
   }
+  // Beyond Y = 40, e^{−Y} < 5e-18 and the Bessel terms are left out: negligible, and on the vertical
+  // through the source (X = 0, only reached there since ρ > 40) Y₀(0) = −∞ while the series alone is
+  // the right limit, F(0, Y) = −e^{−Y} Ei(Y) ~ −Σ n!/Y^{n+1}.
+  const bool bessel_terms = Y < 40.0;
   WaveIntegrals w;
-  w.F = -kPi * std::exp(-Y) * std::cyl_neumann(0.0, X) - sum;
+  w.F = (bessel_terms ? -kPi * std::exp(-Y) * std::cyl_neumann(0.0, X) : 0.0) - sum;
   // ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁  ⇒  F₁ = −∂F/∂X − (1/X)(1 − Y/ρ); ∂Y₀/∂X = −Y₁.
-  const double dF_dx = kPi * std::exp(-Y) * std::cyl_neumann(1.0, X) - dsum_dx;
+  const double dF_dx = (bessel_terms ? kPi * std::exp(-Y) * std::cyl_neumann(1.0, X) : 0.0) - dsum_dx;
   w.F1 = -dF_dx - (X > 0.0 ? (1.0 - c) / X : 0.0);
   return w;
 }

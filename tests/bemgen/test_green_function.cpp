@@ -106,6 +106,20 @@ TEST(GreenFunction, FarFieldSeriesMatchesTheIntegral) {
       EXPECT_NEAR(far.F1, exact.F1, 1e-9) << rho << " " << angle;
     }
   }
+  // On the vertical through the source far below it, F(0, Y) = −e^{−Y} Ei(Y) (the defining integral
+  // at X = 0, t = 1 + u), whose asymptotic series Σ n!/Y^{n+1} is good to ~1e-21 at Y ≥ 50
+  // (Abramowitz & Stegun 5.1.51); F₁(0, Y) = 0 since J₁(0) = 0.
+  for (double Y : {50.0, 80.0}) {
+    double series = 0.0, term = 1.0 / Y;
+    for (int n = 0; n < 40; ++n, term *= n / Y) series += term;
+    for (const auto& w : {bemgen::wave_integrals(0.0, Y), bemgen::wave_integrals_far_field(0.0, Y)}) {
+      EXPECT_NEAR(w.F, -series, 1e-15) << Y;
+      EXPECT_EQ(w.F1, 0.0) << Y;
+    }
+    const auto fast = bemgen::wave_functions(0.0, Y);
+    EXPECT_NEAR(fast.F, -series, 1e-15) << Y;
+    EXPECT_EQ(fast.decay_j0, 0.0);
+  }
   // Deep below the surface the direct quadrature converges fast: compare there too.
   const auto w = bemgen::wave_integrals(25.0, 45.0);
   EXPECT_NEAR(w.F, direct(0, 25.0, 45.0), 1e-9);
