@@ -11,8 +11,10 @@
 // each split in t into cells graded towards the free surface t = 0, where e^{−Y} = e^{−ρ sin θ}
 // varies on the scale 1/ρ. On every cell a tensor Chebyshev interpolant, stored as monomials in
 // the cell's local coordinates.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <vector>
 
@@ -42,7 +44,7 @@ Values tabulated_functions(double rho, double t) {
 std::array<std::array<double, kNodes>, kNodes> chebyshev_monomials() {
   std::array<std::array<double, kNodes>, kNodes> a{};
   a[0][0] = 1.0;
-  if (kNodes > 1) a[1][1] = 1.0;
+  a[1][1] = 1.0;
   for (int j = 2; j < kNodes; ++j) {
     for (int m = 0; m < kNodes; ++m) a[j][m] = (m > 0 ? 2.0 * a[j - 1][m - 1] : 0.0) - a[j - 2][m];
   }
