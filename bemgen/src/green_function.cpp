@@ -20,7 +20,7 @@ Complex e1_series(Complex z) {
     term *= -z / double(n);
     const Complex add = term / double(n);
     sum += add;
-    if (std::abs(add) < 1e-16 * std::abs(sum)) break;
+    if (std::norm(add) < 1e-32 * std::norm(sum)) break;  // |·|² avoids hypot
   }
   return -kEulerGamma - std::log(z) - sum;
 }
@@ -36,7 +36,7 @@ bool exp_e1_continued_fraction(Complex z, Complex& result) {
     c = b + a / c;
     const Complex delta = c * d;
     h *= delta;
-    if (std::abs(delta - 1.0) < 1e-14) {
+    if (std::norm(delta - 1.0) < 1e-28) {
       result = h;
       return true;
     }
@@ -50,7 +50,7 @@ Complex exp_e1_asymptotic(Complex z) {
   for (int n = 0; n < 60; ++n) {
     sum += term;
     const Complex next = -term * double(n + 1) / z;
-    if (std::abs(next) >= std::abs(term) || std::abs(next) < 1e-17 * std::abs(sum)) break;
+    if (std::norm(next) >= std::norm(term) || std::norm(next) < 1e-34 * std::norm(sum)) break;
     term = next;
   }
   return sum;
@@ -123,13 +123,14 @@ WaveIntegrals wave_integrals_far_field(double X, double Y) {
     dp_prev = dp;
     dp = dp_next;
   }
-  // The wave part e^{−Y} Y₀(X) has a spurious logarithm at X = 0, where F = −e^{−Y} Ei(Y) is the
-  // series alone; there Y = ρ > 40 makes the wave part below 1e-17 elsewhere, so it is dropped.
-  const double y0 = X > 0.0 ? std::cyl_neumann(0.0, X) : 0.0, y1 = X > 0.0 ? std::cyl_neumann(1.0, X) : 0.0;
+  // Beyond Y = 40, e^{−Y} < 5e-18 and the Bessel terms are left out: negligible, and on the vertical
+  // through the source (X = 0, only reached there since ρ > 40) Y₀(0) = −∞ while the series alone is
+  // the right limit, F(0, Y) = −e^{−Y} Ei(Y) ~ −Σ n!/Y^{n+1}.
+  const bool bessel_terms = Y < 40.0;
   WaveIntegrals w;
-  w.F = -kPi * std::exp(-Y) * y0 - sum;
+  w.F = (bessel_terms ? -kPi * std::exp(-Y) * std::cyl_neumann(0.0, X) : 0.0) - sum;
   // ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁  ⇒  F₁ = −∂F/∂X − (1/X)(1 − Y/ρ); ∂Y₀/∂X = −Y₁.
-  const double dF_dx = kPi * std::exp(-Y) * y1 - dsum_dx;
+  const double dF_dx = (bessel_terms ? kPi * std::exp(-Y) * std::cyl_neumann(1.0, X) : 0.0) - dsum_dx;
   w.F1 = -dF_dx - (X > 0.0 ? (1.0 - c) / X : 0.0);
   return w;
 }
@@ -214,16 +215,16 @@ WaveTerm infinite_depth_wave_term(const Eigen::Vector3d& x, const Eigen::Vector3
   const Eigen::Vector2d horizontal = (x - xi).head<2>();
   const double R = horizontal.norm();
   const double X = K * R, Y = -K * (x.z() + xi.z());
-  const double rho = std::hypot(X, Y);
-  const WaveIntegrals w = wave_integrals(X, Y);
-  const double j0 = std::cyl_bessel_j(0.0, X), j1 = std::cyl_bessel_j(1.0, X), decay = std::exp(-Y);
-  // Derivatives of F: ∂F/∂Y = −F − 1/ρ, ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁ (→ 0 as X → 0).
+  const double rho = std::sqrt(X * X + Y * Y);
+  const WaveFunctions w = wave_functions(X, Y);
+  // Derivatives of F: ∂F/∂Y = −F − 1/ρ, ∂F/∂X = −(1/X)(1 − Y/ρ) − F₁ = −X/(ρ(ρ + Y)) − F₁ (no
+  // cancellation near the free surface; → 0 as X → 0).
   const double dF_dY = -w.F - 1.0 / rho;
-  const double dF_dX = (X > 1e-12 ? -(1.0 - Y / rho) / X : 0.0) - w.F1;
+  const double dF_dX = -X / (rho * (rho + Y)) - w.F1;
   WaveTerm t;
-  t.value = 2.0 * K * w.F - Complex(0.0, 2.0 * kPi * K) * decay * j0;
-  const Complex d_dX = 2.0 * K * dF_dX + Complex(0.0, 2.0 * kPi * K) * decay * j1;
-  const Complex d_dY = 2.0 * K * dF_dY + Complex(0.0, 2.0 * kPi * K) * decay * j0;
+  t.value = Complex(2.0 * K * w.F, -2.0 * kPi * K * w.decay_j0);
+  const Complex d_dX(2.0 * K * dF_dX, 2.0 * kPi * K * w.decay_j1);
+  const Complex d_dY(2.0 * K * dF_dY, 2.0 * kPi * K * w.decay_j0);
   // X = K R ⇒ ∂X/∂x = K (x − ξ)/R; Y = −K (z + ζ) ⇒ ∂Y/∂z = −K.
   const Eigen::Vector2d dX = R > 1e-14 ? Eigen::Vector2d(K * horizontal / R) : Eigen::Vector2d::Zero();
   t.gradient << d_dX * dX.x(), d_dX * dX.y(), -K * d_dY;

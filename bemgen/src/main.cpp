@@ -3,6 +3,7 @@
 // mpirun the problems are split round-robin across the ranks and rank 0 writes the files.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <malloc.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -248,6 +249,10 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
 
 int main(int argc, char** argv) {
   const bemgen::MpiJob job(&argc, &argv);
+  // Every frequency allocates the same dense matrices (tens of MB each): keep them in the heap
+  // instead of fresh mmaps, so later frequencies reuse the pages rather than fault them in again.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"bemgen: added mass, damping, exciting forces and hydrostatics in WAMIT format"};
   std::string input;
   std::vector<std::string> overrides;

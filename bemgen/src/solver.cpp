@@ -7,10 +7,12 @@
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
 #include <lapacke.h>
+#include <sys/mman.h>
 
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -97,9 +99,12 @@ Solver::Solver(BemBody body, meshes::Water water) : body_(std::move(body)), wate
 }
 
 double Solver::memory_bytes() const {
-  // Potential and normal-velocity influence of every image of the stored panels, plus one class's sum.
+  // Potential and normal-velocity influence of every image of the stored panels, plus one class's
+  // sum; the real Rankine part of every image, kept; the single-precision copy the LU works on.
   const double n = static_cast<double>(body_.panels.size());
-  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex);
+  const double images = std::ldexp(1.0, body_.symmetry.count());
+  return 2.0 * (body_.symmetry.count() + 1) * n * n * sizeof(Complex) + 2.0 * images * n * n * sizeof(double) +
+         n * n * sizeof(std::complex<float>);
 }
 
 namespace {
@@ -121,6 +126,26 @@ struct Reflection {
   int character(const std::array<int, 2>& signs) const { return (y ? signs[0] : 1) * (x ? signs[1] : 1); }
 };
 
+// The identity and the reflections in the planes in use.
+std::vector<Reflection> symmetry_group(const meshes::SymmetryPlanes& planes) {
+  std::vector<Reflection> group{{false, false}};
+  if (planes.xz) group.push_back({false, true});
+  if (planes.yz) group.push_back({true, false});
+  if (planes.xz && planes.yz) group.push_back({true, true});
+  return group;
+}
+
+// A dense matrix of tens of MB, allocated and not yet touched: ask for transparent huge pages, so
+// that touching it the first time costs one page fault per 2 MB instead of one per 4 kB (in a
+// virtual machine those faults took more time than the whole wave part of a frequency).
+template <typename Matrix>
+void prefer_huge_pages(Matrix& m) {
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(m.data()) + huge - 1) & ~(huge - 1);
+  const auto end = reinterpret_cast<std::uintptr_t>(m.data() + m.size()) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 FlatPanel reflected(const FlatPanel& panel, const Reflection& g) {
   FlatPanel image = panel;
   for (auto& v : image.vertex) v = g(v);
@@ -135,6 +160,57 @@ FlatPanel seabed_image(const FlatPanel& panel, double depth) {
 }
 
 }  // namespace
+
+Solver::RankineInfluence Solver::rankine_influence(double image_sign) const {
+  const auto n = static_cast<Eigen::Index>(body_.panels.size());
+  const std::vector<Reflection> group = symmetry_group(body_.symmetry);
+  RankineInfluence influence;
+  for (std::size_t e = 0; e < group.size(); ++e) {
+    Eigen::MatrixXd S(n, n), D(n, n);
+    prefer_huge_pages(S);
+    prefer_huge_pages(D);
+    // Exact integrals near a panel, its multipole expansion (1e-5) beyond kRankineExpansionRadii.
+#pragma omp parallel for schedule(dynamic, 8)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const FlatPanel source = reflected(body_.panels[j], group[e]), image = mirrored(source);
+      const PanelMoments source_moments = panel_moments(source), image_moments = panel_moments(image);
+      // Finite depth: the seabed image 1/r₂ exactly as well (+ at every frequency, ω = ∞ included).
+      std::optional<FlatPanel> seabed;
+      std::optional<PanelMoments> seabed_moments;
+      if (std::isfinite(water_.depth)) {
+        seabed = seabed_image(source, water_.depth);
+        seabed_moments = panel_moments(*seabed);
+      }
+      const auto integral = [](const FlatPanel& panel, const PanelMoments& moments, const Eigen::Vector3d& x,
+                               bool on_panel) {
+        const double far = kRankineExpansionRadii * moments.radius;
+        return !on_panel && (x - moments.centroid).squaredNorm() > far * far ? rankine_source_expanded(moments, x)
+                                                                             : rankine_source(panel, x, on_panel);
+      };
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Eigen::Vector3d& x = body_.centroids[i];
+        const auto direct = integral(source, source_moments, x, e == 0 && i == j);
+        const auto mirror = integral(image, image_moments, x, false);
+        S(i, j) = direct.potential + image_sign * mirror.potential;
+        D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * mirror.gradient);
+        if (seabed) {
+          const auto below = integral(*seabed, *seabed_moments, x, false);
+          S(i, j) += below.potential;
+          D(i, j) += body_.normals[i].dot(below.gradient);
+        }
+      }
+    }
+    influence.potential.push_back(std::move(S));
+    influence.normal_velocity.push_back(std::move(D));
+  }
+  return influence;
+}
+
+const Solver::RankineInfluence& Solver::rankine_with_positive_image() const {
+  const std::lock_guard lock(rankine_mutex_);
+  if (!rankine_positive_) rankine_positive_ = std::make_unique<const RankineInfluence>(rankine_influence(1.0));
+  return *rankine_positive_;
+}
 
 FrequencyResult Solver::solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
@@ -161,63 +237,69 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   // The incident wave's wavenumber: k₀ tanh k₀h = K.
   const double k0 = finite && finite_depth ? finite_depth_green->wavenumber() : K;
 
-  std::vector<Reflection> group{{false, false}};
-  if (body_.symmetry.xz) group.push_back({false, true});
-  if (body_.symmetry.yz) group.push_back({true, false});
-  if (body_.symmetry.xz && body_.symmetry.yz) group.push_back({true, true});
+  const std::vector<Reflection> group = symmetry_group(body_.symmetry);
   const double order = static_cast<double>(group.size());
 
-  // Influence of every image of every stored panel on every stored collocation point.
-  std::vector<Eigen::MatrixXcd> potential(group.size(), Eigen::MatrixXcd(n, n)),
-      normal_velocity(group.size(), Eigen::MatrixXcd(n, n));
+  // Influence of every image of every stored panel on every stored collocation point: the Rankine
+  // part (kept between frequencies) plus the wave part.
+  RankineInfluence uncached;
+  if (image_sign < 0) uncached = rankine_influence(image_sign);
+  const RankineInfluence& rankine = image_sign < 0 ? uncached : rankine_with_positive_image();
+  if (finite) build_wave_table();
+  std::vector<Eigen::MatrixXcd> potential(group.size()), normal_velocity(group.size());
   for (std::size_t e = 0; e < group.size(); ++e) {
+    const Eigen::MatrixXd &S_rankine = rankine.potential[e], &D_rankine = rankine.normal_velocity[e];
+    if (!finite && !finite_depth) {
+      potential[e] = S_rankine.cast<Complex>();
+      normal_velocity[e] = D_rankine.cast<Complex>();
+      continue;
+    }
     const Reflection& r = group[e];
     auto& S = potential[e];
     auto& D = normal_velocity[e];
-#pragma omp parallel for schedule(dynamic, 8)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Eigen::Vector3d& x = body_.centroids[i];
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const FlatPanel source = reflected(body_.panels[j], r);
-        const auto direct = rankine_source(source, x, e == 0 && i == j);
-        const auto image = rankine_source(mirrored(source), x);
-        S(i, j) = direct.potential + image_sign * image.potential;
-        D(i, j) = body_.normals[i].dot(direct.gradient + image_sign * image.gradient);
-        if (finite_depth) {
-          const auto seabed = rankine_source(seabed_image(source, depth), x);
-          S(i, j) += seabed.potential;
-          D(i, j) += body_.normals[i].dot(seabed.gradient);
+    S.resize(n, n);
+    D.resize(n, n);
+    prefer_huge_pages(S);
+    prefer_huge_pages(D);
+    // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
+    // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
+    // reversed horizontal part and the same vertical part. Square tiles at and above the diagonal,
+    // each also filling its transpose, keep both writes in cache.
+    constexpr Eigen::Index kTile = 64;
+    const Eigen::Index tiles = (n + kTile - 1) / kTile;
+#pragma omp parallel for collapse(2) schedule(dynamic)
+    for (Eigen::Index row_tile = 0; row_tile < tiles; ++row_tile) {
+      for (Eigen::Index column_tile = 0; column_tile < tiles; ++column_tile) {
+        if (column_tile < row_tile) continue;
+        const Eigen::Index i_end = std::min(n, (row_tile + 1) * kTile), j_end = std::min(n, (column_tile + 1) * kTile);
+        for (Eigen::Index j = column_tile * kTile; j < j_end; ++j) {
+          const Eigen::Vector3d source = r(body_.centroids[j]);
+          const Eigen::Vector3cd normal_j = body_.normals[j].cast<Complex>();
+          for (Eigen::Index i = row_tile * kTile; i < std::min(i_end, j + 1); ++i) {
+            // In finite depth G depends on z and ζ apart: the vertical part at x_j is ∂/∂ζ at x_i.
+            WaveTerm wave;
+            Complex source_dz;
+            if (finite_depth_green) {
+              const auto w = finite_depth_green->wave_term(body_.centroids[i], source);
+              wave = w;
+              source_dz = w.source_dz;
+            } else {
+              wave = infinite_depth_wave_term(body_.centroids[i], source, K);
+              source_dz = wave.gradient.z();
+            }
+            S(i, j) = S_rankine(i, j) + body_.areas[j] * wave.value;
+            D(i, j) = D_rankine(i, j) + body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
+            if (j == i) continue;
+            Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
+            other.z() = source_dz;
+            S(j, i) = S_rankine(j, i) + body_.areas[i] * wave.value;
+            D(j, i) = D_rankine(j, i) + body_.areas[i] * normal_j.dot(other);
+          }
         }
-      }
-    }
-    if (!finite && !finite_depth) continue;
-      // The wave part by a one-point rule (smooth over a panel), once per pair: with collocation at
-      // the centroids G(x_i, g c_j) = G(x_j, g c_i), and the gradient at x_j has the reflected,
-      // reversed horizontal part and the same vertical part.
-#pragma omp parallel for schedule(dynamic, 8)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = i; j < n; ++j) {
-        // In finite depth G depends on z and ζ apart: the vertical part at x_j is ∂/∂ζ at x_i.
-        WaveTerm wave;
-        Complex source_dz;
-        if (finite_depth_green) {
-          const auto w = finite_depth_green->wave_term(body_.centroids[i], r(body_.centroids[j]));
-          wave = w;
-          source_dz = w.source_dz;
-        } else {
-          wave = infinite_depth_wave_term(body_.centroids[i], r(body_.centroids[j]), K);
-          source_dz = wave.gradient.z();
-        }
-        S(i, j) += body_.areas[j] * wave.value;
-        D(i, j) += body_.areas[j] * body_.normals[i].cast<Complex>().dot(wave.gradient);
-        if (j == i) continue;
-        Eigen::Vector3cd other = r(Eigen::Vector3cd(-wave.gradient.x(), -wave.gradient.y(), 0.0));
-        other.z() = source_dz;
-        S(j, i) += body_.areas[i] * wave.value;
-        D(j, i) += body_.areas[i] * body_.normals[j].cast<Complex>().dot(other);
       }
     }
   }
+  uncached = {};  // ω = ∞ only: not needed past the assembly
   const auto assembled = std::chrono::steady_clock::now();
 
   const auto modes = static_cast<Eigen::Index>(body_.modes.size());
@@ -270,9 +352,22 @@ FrequencyResult Solver::solve(const Problem& problem) const {
       if (body_.mode_signs[j] == c) members.push_back(j);
     }
     if (members.empty() && headings == 0) continue;
-    Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(n, n), S = Eigen::MatrixXcd::Zero(n, n);
-    Eigen::MatrixXcd incident_c = Eigen::MatrixXcd::Zero(n, headings), incident_normal_c = incident_c;
-    for (std::size_t e = 0; e < group.size(); ++e) {
+    // Σ over the images of the character × their matrices (the identity's is 1); the LU overwrites
+    // D, so with a single class the assembled matrices are taken over rather than copied.
+    Eigen::MatrixXcd D, S;
+    if (classes.size() == 1) {
+      D = std::move(normal_velocity[0]);
+      S = std::move(potential[0]);
+    } else {
+      D.resize(n, n);
+      S.resize(n, n);
+      prefer_huge_pages(D);
+      prefer_huge_pages(S);
+      D = normal_velocity[0];
+      S = potential[0];
+    }
+    Eigen::MatrixXcd incident_c = incident[0], incident_normal_c = incident_normal[0];
+    for (std::size_t e = 1; e < group.size(); ++e) {
       const double chi = group[e].character(c);
       D += chi * normal_velocity[e];
       S += chi * potential[e];
@@ -283,14 +378,22 @@ FrequencyResult Solver::solve(const Problem& problem) const {
     Eigen::MatrixXcd rhs(n, m + headings);
     for (Eigen::Index k = 0; k < m; ++k) rhs.col(k) = body_.mode_normals.col(members[k]).cast<Complex>();
     rhs.rightCols(headings) = -incident_normal_c / order;  // this class's part of −∂φ_I/∂n
-    // Dense complex LU through LAPACK (OpenBLAS): one factorization for every mode and heading.
+    // Dense complex LU through LAPACK (OpenBLAS), one factorization for every mode and heading: in
+    // single precision, at twice the speed, refined to the double-precision solution by iterating on
+    // the double-precision residual (zcgesv; it falls back to a double LU should that not converge).
     std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
     const auto lapack_n = static_cast<lapack_int>(n);
-    if (LAPACKE_zgetrf(LAPACK_COL_MAJOR, lapack_n, lapack_n, D.data(), lapack_n, pivots.data()) != 0) {
+    Eigen::MatrixXcd solution(n, rhs.cols()), work(n, rhs.cols());
+    Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic> single(n, n + rhs.cols());
+    prefer_huge_pages(single);
+    Eigen::VectorXd real_work(n);
+    lapack_int iterations = 0;
+    if (LAPACKE_zcgesv_work(LAPACK_COL_MAJOR, lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
+                            pivots.data(), rhs.data(), lapack_n, solution.data(), lapack_n, work.data(), single.data(),
+                            real_work.data(), &iterations) != 0) {
       throw std::runtime_error("the influence matrix is singular");
     }
-    LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', lapack_n, static_cast<lapack_int>(rhs.cols()), D.data(), lapack_n,
-                   pivots.data(), rhs.data(), lapack_n);
+    rhs = std::move(solution);
     const Eigen::MatrixXcd phi = S * rhs;
     // ∬ over the whole body = |G| × the stored panels for functions of the same class.
     for (Eigen::Index k = 0; k < m; ++k) {

@@ -86,7 +86,10 @@ TEST(FiniteDepthGreen, NearAndFarRepresentationsAgree) {
           const auto whole = total(g, x, xi, h);
           const double error = difference(near, far) / size(whole);
           worst = std::max(worst, error);
-          EXPECT_LT(error, 1e-7) << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
+          // The near form calls the deep-water function, read from its table (1e-8 of max(1, |F|)):
+          // relative to G, which has decayed at large KR, that is up to ~2e-6 (at R = 1.7h, past the
+          // switch to the far form at h/2; 6e-7 at the switch).
+          EXPECT_LT(error, 2.5e-6) << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
         }
       }
     }

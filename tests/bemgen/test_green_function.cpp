@@ -1,10 +1,12 @@
 // The infinite-depth Green function against independent routes: tabulated values of E₁, a direct
-// principal-value quadrature of the defining integral, the far-field series, finite differences.
+// principal-value quadrature of the defining integral, the far-field series, finite differences; the
+// table the solver reads against the adaptive quadrature.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "bemgen/green_function.hpp"
@@ -104,6 +106,20 @@ TEST(GreenFunction, FarFieldSeriesMatchesTheIntegral) {
       EXPECT_NEAR(far.F1, exact.F1, 1e-9) << rho << " " << angle;
     }
   }
+  // On the vertical through the source far below it, F(0, Y) = −e^{−Y} Ei(Y) (the defining integral
+  // at X = 0, t = 1 + u), whose asymptotic series Σ n!/Y^{n+1} is good to ~1e-21 at Y ≥ 50
+  // (Abramowitz & Stegun 5.1.51); F₁(0, Y) = 0 since J₁(0) = 0.
+  for (double Y : {50.0, 80.0}) {
+    double series = 0.0, term = 1.0 / Y;
+    for (int n = 0; n < 40; ++n, term *= n / Y) series += term;
+    for (const auto& w : {bemgen::wave_integrals(0.0, Y), bemgen::wave_integrals_far_field(0.0, Y)}) {
+      EXPECT_NEAR(w.F, -series, 1e-15) << Y;
+      EXPECT_EQ(w.F1, 0.0) << Y;
+    }
+    const auto fast = bemgen::wave_functions(0.0, Y);
+    EXPECT_NEAR(fast.F, -series, 1e-15) << Y;
+    EXPECT_EQ(fast.decay_j0, 0.0);
+  }
   // Deep below the surface the direct quadrature converges fast: compare there too.
   const auto w = bemgen::wave_integrals(25.0, 45.0);
   EXPECT_NEAR(w.F, direct(0, 25.0, 45.0), 1e-9);
@@ -135,6 +151,44 @@ TEST(GreenFunction, FastRuleMatchesTheAdaptiveQuadrature) {
       EXPECT_NEAR(fast.F1, exact.F1, 1e-7 * (1 + std::abs(exact.F1))) << "X " << X << " Y " << Y;
     }
   }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+// The table against the adaptive quadrature (an independent route: its own θ-substitution and
+// Gauss–Kronrod bisection) at random points of every regime: the log-singular origin, the free
+// surface Y/X → 0, the vertical X → 0, the far field beyond the switch at ρ = 40, cells' edges.
+TEST(GreenFunction, TableMatchesTheAdaptiveQuadrature) {
+  std::mt19937 random(20261213);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<std::pair<double, double>> points;
+  for (int k = 0; k < 4000; ++k) {
+    const double rho = std::pow(10.0, -6.0 + 7.8 * uniform(random));  // 1e-6 … 63
+    double angle = 0.5 * std::numbers::pi * uniform(random);
+    if (k % 4 == 1) angle = std::pow(10.0, -10.0 + 9.0 * uniform(random));                           // free surface
+    if (k % 4 == 2) angle = 0.5 * std::numbers::pi - std::pow(10.0, -10.0 + 9.0 * uniform(random));  // vertical
+    points.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
+  }
+  for (int band = 1; band <= 21; ++band) {  // both sides of every multiple of 2 in ρ (bands, ρ = 40 switch)
+    for (double side : {-1e-9, 1e-9}) {
+      for (double angle : {0.0, 1e-5, 0.03, 0.2, 0.7, 1.2, 1.5707}) {
+        const double rho = 2.0 * band + side;
+        points.emplace_back(rho * std::cos(angle), rho * std::sin(angle));
+      }
+    }
+  }
+  double worst = 0.0, worst_bessel = 0.0;
+  for (const auto& [X, Y] : points) {
+    const auto fast = bemgen::wave_functions(X, Y);
+    const auto exact = bemgen::wave_integrals_by_quadrature(X, Y);
+    const double scale_F = std::max(1.0, std::abs(exact.F)), scale_F1 = std::max(1.0, std::abs(exact.F1));
+    worst = std::max({worst, std::abs(fast.F - exact.F) / scale_F, std::abs(fast.F1 - exact.F1) / scale_F1});
+    EXPECT_NEAR(fast.F, exact.F, 2e-8 * scale_F) << "X " << X << " Y " << Y;
+    EXPECT_NEAR(fast.F1, exact.F1, 2e-8 * scale_F1) << "X " << X << " Y " << Y;
+    const double decay = std::exp(-Y);
+    worst_bessel = std::max({worst_bessel, std::abs(fast.decay_j0 - decay * std::cyl_bessel_j(0.0, X)),
+                             std::abs(fast.decay_j1 - decay * std::cyl_bessel_j(1.0, X))});
+  }
+  EXPECT_LT(worst_bessel, 1e-8);
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
