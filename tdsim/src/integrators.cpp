@@ -78,7 +78,9 @@ class AdamsBashforthMoulton4 final : public Integrator {
     history_.push_front(rate(system, layout, stage, s.t, corrected));
     history_.pop_back();
   }
-  double stability_limit() const override { return 1.0; }  // PECE on the imaginary axis: 1.04
+  // PECE amplifies an undamped oscillation slightly at every ω·dt (1.6e-7 per step at 0.1, 1e-4 at
+  // 0.3, 0.12 at 1.0): 0.3 keeps that below 1e-4 per step; damping in the model absorbs it.
+  double stability_limit() const override { return 0.3; }
 
  private:
   std::deque<Eigen::VectorXd> history_;

@@ -75,8 +75,11 @@ int run(const Common& c) {
   return 0;
 }
 
+/// The model in still water, keeping the wave heading (rao and eig take the excitation at it).
 tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
-  config.waves = tdsim::Waves{};
+  tdsim::Waves still;
+  still.heading_deg = config.waves.heading_deg;
+  config.waves = still;
   return config;
 }
 

@@ -165,13 +165,12 @@ class MorisonDrag final : public ForceModel {
       }
     }
     if (!waves.still() && !strips_.empty()) {
-      wave_velocity_ = waves.sample(3 * static_cast<int>(strips_.size()),
-                                    [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
-                                      for (std::size_t i = 0; i < strips_.size(); ++i) {
-                                        out.segment<3>(3 * static_cast<Eigen::Index>(i)) =
-                                            waves.velocity_transfer(omega, strips_[i].centre);
-                                      }
-                                    });
+      wave_velocity_ =
+          waves.sample(3 * static_cast<int>(strips_.size()), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
+            for (std::size_t i = 0; i < strips_.size(); ++i) {
+              out.segment<3>(3 * static_cast<Eigen::Index>(i)) = waves.velocity_transfer(omega, strips_[i].centre);
+            }
+          });
     }
   }
   std::string name() const override { return "Morison drag"; }
@@ -257,6 +256,19 @@ System::System(const ModelConfig& config)
     throw meshes::InputError(
         fmt::format("{}: approach: multibody is not available yet (issue #5); use generalized", config.hydro.where));
   }
+  if (database_.has_sidecar) {
+    for (int k = 0; k < std::min(n, database_.mode_count()); ++k) {
+      const bool rotation = dof_is_rotation(k);
+      if (database_.modes[k].name != dof_names_[k] || database_.modes[k].rotation != rotation) {
+        throw meshes::InputError(fmt::format(
+            "{}: mode {} of the database '{}' is '{}' ({}) but DOF {} of the substructure is '{}' ({}); use the "
+            "database bemgen wrote for this substructure",
+            config.hydro.where, k + 1, config.hydro.database.string(), database_.modes[k].name,
+            database_.modes[k].rotation ? "rotation" : "translation", k + 1, dof_names_[k],
+            rotation ? "rotation" : "translation"));
+      }
+    }
+  }
   if (database_.mode_count() != n) {
     throw meshes::InputError(fmt::format(
         "{}: the database '{}' has {} modes but the substructure has {} DOFs ({}); use the database bemgen wrote "
@@ -273,9 +285,8 @@ System::System(const ModelConfig& config)
   const auto& sim = config.simulation;
   waves_ = std::make_unique<WaveField>(config.waves, sim.duration, sim.ramp, config.substructure.water.depth,
                                        config.substructure.water.gravity);
-  elevation_ = waves_->sample(1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
-    out[0] = waves_->elevation_transfer(omega, 0.0, 0.0);
-  });
+  elevation_ = waves_->sample(
+      1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
 
   if (!waves_->still()) models_.push_back(std::make_unique<WaveExcitation>(*waves_, database_));
   Eigen::VectorXd f0 =
@@ -294,7 +305,7 @@ System::System(const ModelConfig& config)
       const bool convolution = config.hydro.radiation == Hydro::Radiation::Convolution;
       RetardationOptions options;
       options.duration = config.hydro.memory_duration;
-      options.dt = convolution ? sim.dt : std::min(0.05, sim.dt * std::ceil(0.05 / sim.dt));
+      options.dt = convolution ? sim.dt : 0.05;  // the fit does not need a finer K
       retardation_ = retardation_functions(database_, options);
       if (convolution) {
         models_.push_back(std::make_unique<ConvolutionMemory>());
@@ -376,7 +387,7 @@ State System::initial_state() const {
   s.x = Eigen::VectorXd::Zero(state_count_);
   for (const auto& e : config_.initial.entries) s.q[dof_index(e.row, e.where)] = e.value;
   if (retardation_ && config_.hydro.radiation == Hydro::Radiation::Convolution) {
-    s.convolution.emplace(*retardation_);
+    s.convolution = std::make_shared<ConvolutionRadiation>(*retardation_);
     s.convolution->push(s.v);
   }
   return s;

@@ -177,8 +177,8 @@ double WaveField::Responses::at(double t, int response) const {
   return all[static_cast<std::size_t>(response)];
 }
 
-WaveField::Responses WaveField::sample(int count,
-                                       const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
+WaveField::Responses WaveField::sample(
+    int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
   const double period = 2.0 * pi / delta_omega_;
   auto n = static_cast<long>(std::ceil(period / sample_step_));
   n = std::max(n, static_cast<long>(2 * amplitudes_.size() + 2));
@@ -209,7 +209,8 @@ WaveField::Responses WaveField::sample(int count,
                                           series.data(), FFTW_ESTIMATE);
     fftw_execute(plan);
     fftw_destroy_plan(plan);
-    for (long i = 0; i < n; ++i) out.values[static_cast<std::size_t>(i * count + r)] = series[static_cast<std::size_t>(i)];
+    for (long i = 0; i < n; ++i)
+      out.values[static_cast<std::size_t>(i * count + r)] = series[static_cast<std::size_t>(i)];
   }
   return out;
 }

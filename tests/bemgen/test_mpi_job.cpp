@@ -73,8 +73,7 @@ TEST_F(BemgenMpi, AFrequencyFailingOnAnotherRankMakesRankZeroExitNonZero) {
   EXPECT_NE(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("rank 1/2 [2/2] omega = 1e+200 rad/s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bemgen: error: the problem at omega = 1e+200 rad/s ("), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("singular"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("singular"), std::string::npos) << r.err;
   const std::string one = slurp(dir_ / "out/failing.1");
   EXPECT_NE(one.find("-0.100000E+01"), std::string::npos) << one;  // ω = 0 (PER = −1), from rank 0
   EXPECT_NE(one.find(" 0.000000E+00"), std::string::npos) << one;  // ω = ∞ (PER = 0), from rank 1

@@ -93,9 +93,8 @@ TEST(Waves, JonswapSeaReproducesHsAndTp) {
       c += record[static_cast<std::size_t>(i)] * std::exp(std::complex<double>(0, -k * dw * i * dt));
     if (std::abs(c) > best) best = std::abs(c), peak = k * dw;
   }
-  // The spectrum's own peak is flat to within a few bins at this resolution; one bin of the
-  // smoothed spectrum used by the issue is 10 raw bins here (Δω 5.8e-4 rad/s).
-  EXPECT_NEAR(peak, wp, 10 * dw);
+  // Within one bin of the wave grid (Δω = 2π/3 h = 5.8e-4 rad/s).
+  EXPECT_NEAR(peak, wp, dw);
 }
 
 TEST(Waves, ElevationRecordIsReproduced) {

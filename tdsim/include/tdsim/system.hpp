@@ -22,9 +22,11 @@ namespace tdsim {
 
 struct State {
   double t = 0.0;
-  Eigen::VectorXd q, v;                             ///< DOFs (m, rad) and their rates
-  Eigen::VectorXd x;                                ///< continuous states of the force models (radiation state-space)
-  std::optional<ConvolutionRadiation> convolution;  ///< the q̇ history, for convolution radiation
+  Eigen::VectorXd q, v;  ///< DOFs (m, rad) and their rates
+  Eigen::VectorXd x;     ///< continuous states of the force models (radiation state-space)
+  /// The q̇ history, for convolution radiation; shared, so the stage copies of an integrator step
+  /// do not copy it (only the committed state pushes to it).
+  std::shared_ptr<ConvolutionRadiation> convolution;
 };
 
 /// The linear model about q = 0 at one frequency: (−ω² M + iω B + C) q̂ = X a.
