@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
-# The main job on the bundled example: set up, then mesh the WindWEC substructure (pitching WEC on
-# the OC3-Hywind spar), print its hydrostatic summary, and compute its generalized mode (shape
-# functions, T, mass matrix, gravity stiffness, clearance over ±0.3 rad), then a WAMIT-format
-# database with bemgen. Outputs go to out/.
+# The main job on the bundled examples: set up, then the whole chain on WindWEC (pitching WEC on the
+# OC3-Hywind spar, 320 m of water) — mesh (meshes), generalized mode (shapefn: shape functions, T,
+# mass matrix, gravity stiffness, clearance over ±0.3 rad), WAMIT-format database (bemgen, finite
+# depth), and a 1-hour JONSWAP simulation with the PTO on the hinge (tdsim) — then the OC3 spar alone:
+# its database and a regular-wave run with its frequency-domain response. Outputs go to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-mkdir -p out
+mkdir -p out/windwec out/oc3
 build/bin/meshes build examples/windwec/substructure-pitching.yaml \
-  -o out/windwec-pitching.gdf --vtk out/windwec-pitching.vtk
-build/bin/shapefn examples/windwec/substructure-pitching.yaml --mesh out/windwec-pitching.gdf \
-  -o out/windwec-pitching.modes --vtk out/windwec-pitching-modes.vtk --displace wec_ry=0.2 --check wec_ry=0.3
-# bemgen solves deep water only so far (issue #4): the hemisphere benchmark stands in for WindWEC.
-mkdir -p out/hemisphere
-build/bin/meshes build examples/hemisphere/substructure.yaml -o out/hemisphere/hemisphere.gdf >/dev/null
-build/bin/bemgen examples/hemisphere/bemgen.yaml --set "frequencies={omega: [1.0, 2.0, 3.0]}"
-echo "demo: open out/windwec-pitching-modes.vtk in ParaView (colour by 'component', glyphs of 'wec_ry');"
-echo "      the hemisphere's WAMIT database is out/hemisphere/hemisphere.1 .3 .hst (+ .yaml)"
+  -o out/windwec/pitching.gdf --vtk out/windwec/pitching.vtk
+build/bin/shapefn examples/windwec/substructure-pitching.yaml --mesh out/windwec/pitching.gdf \
+  -o out/windwec/pitching.modes --vtk out/windwec/pitching-modes.vtk --displace wec_ry=0.2 --check wec_ry=0.3
+# 12 frequencies keep the demo to about a minute here; the example file has the full 0.1 … 3.0 rad/s.
+build/bin/bemgen examples/windwec/bemgen-pitching.yaml --set "frequencies={omega: {start: 0.2, stop: 2.4, step: 0.2}}"
+build/bin/tdsim run examples/windwec/hydro-pitching.yaml
+build/bin/meshes build examples/oc3/substructure.yaml -o out/oc3/oc3.gdf >/dev/null
+build/bin/bemgen examples/oc3/bemgen.yaml --quiet
+build/bin/tdsim run examples/oc3/regular.yaml
+build/bin/tdsim rao examples/oc3/regular.yaml --periods 6 10 15 20 --quiet
+echo "demo: time series in out/windwec/pitching.out and out/oc3/oc3-regular.out (OpenFAST layout),"
+echo "      statistics beside them (.summary.yaml); the WAMIT databases out/windwec/pitching.1 .3 .hst"
+echo "      (+ .yaml) and out/oc3/oc3.*; open out/windwec/pitching-modes.vtk in ParaView."

@@ -435,18 +435,20 @@ LinearModel System::linearize(double omega) const {
 }
 
 double System::fastest_rate() const {
-  // Undamped modes of (M(0) + A_h, C) and the radiation poles.
+  // Undamped modes of (M(0) + A_h, C), the damping rates, and the radiation poles.
+  const auto largest_modulus = [](const Eigen::MatrixXd& m) {
+    if (m.size() == 0 || !m.allFinite()) return 0.0;
+    const Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
+    return solver.info() == Eigen::Success ? solver.eigenvalues().cwiseAbs().maxCoeff() : 0.0;
+  };
   LinearModel m = linearize(database_.omega.size() ? database_.omega[database_.omega.size() - 1] : 1.0);
   m.mass = structure_.mass_matrix(Eigen::VectorXd::Zero(dof_count())) + hydro_mass_;
-  const Eigen::MatrixXd a = m.mass.llt().solve(m.stiffness);
-  double fastest = 0.0;
-  for (const auto& l : a.eigenvalues()) fastest = std::max(fastest, std::sqrt(std::abs(l)));
-  const Eigen::MatrixXd d = m.mass.llt().solve(m.damping);
-  for (const auto& l : d.eigenvalues()) fastest = std::max(fastest, std::abs(l));
+  const auto lu = m.mass.partialPivLu();
+  double fastest = std::sqrt(largest_modulus(lu.solve(m.stiffness)));
+  fastest = std::max(fastest, largest_modulus(lu.solve(m.damping)));
   if (state_space_) {
     for (const auto& b : state_space_->blocks) {
-      const Eigen::MatrixXd block = state_space_->A.block(b.offset, b.offset, b.order, b.order);
-      for (const auto& l : block.eigenvalues()) fastest = std::max(fastest, std::abs(l));
+      fastest = std::max(fastest, largest_modulus(state_space_->A.block(b.offset, b.offset, b.order, b.order)));
     }
   }
   return fastest;
