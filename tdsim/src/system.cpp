@@ -10,6 +10,7 @@
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
 #include "meshes/hydrostatics.hpp"
+#include "tdsim/multibody.hpp"
 
 namespace tdsim {
 
@@ -254,8 +255,11 @@ System::System(const ModelConfig& config)
   dof_names_ = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
   if (config.hydro.approach == Hydro::Approach::Multibody) {
-    throw meshes::InputError(
-        fmt::format("{}: approach: multibody is not available yet (issue #5); use generalized", config.hydro.where));
+    try {
+      database_ = reduce_multibody(database_, config.substructure, structure_.modes());
+    } catch (const meshes::InputError& e) {
+      throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
+    }
   }
   if (database_.mode_count() != n) {
     throw meshes::InputError(fmt::format(
