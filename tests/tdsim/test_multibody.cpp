@@ -136,7 +136,7 @@ TEST_F(Multibody, HydrostaticsAreTheExactLinearisation) {
   const tdsim::System gen(model("generalized")), mb(model("multibody"));
   const Eigen::MatrixXd c = mb.database().hydrostatic_stiffness, hst = gen.database().hydrostatic_stiffness;
   const double scale = hst.norm();
-  EXPECT_LT((c - hst).norm(), 1e-6 * scale) << "multibody\n" << c << "\ngeneralized .hst\n" << hst;
+  EXPECT_LT((c - hst).norm(), 1e-7 * scale) << "multibody\n" << c << "\ngeneralized .hst\n" << hst;
   EXPECT_LT((c - c.transpose()).bottomRightCorner(1, 7).norm(), 1e-9 * scale);  // the hinge rows: a Hessian
 
   const auto& s = mb.structure().substructure();
@@ -188,7 +188,7 @@ TEST_F(Multibody, LinearisationEqualsTheGeneralizedOne) {
   for (const double period : {5.0, 8.0, 12.0, 20.0}) {
     const double omega = 2 * std::numbers::pi / period;
     const Eigen::VectorXcd a = tdsim::response_amplitude(gen, omega), b = tdsim::response_amplitude(mb, omega);
-    EXPECT_LT((a - b).norm(), 5e-3 * a.norm()) << "T = " << period << " s\n" << a << "\n" << b;
+    EXPECT_LT((a - b).norm(), 1e-4 * a.norm()) << "T = " << period << " s\n" << a << "\n" << b;
   }
 }
 
@@ -202,7 +202,8 @@ TEST_F(Multibody, TimeSeriesEqualTheGeneralizedOnes) {
       difference += std::pow(a.rows[i][k] - b.rows[i][k], 2);
       reference += std::pow(a.rows[i][k], 2);
     }
-    EXPECT_LT(std::sqrt(difference / reference), 5e-3) << name;
+    // Issue #5 asks for 0.5 % RMS; both routes carry the same data to the files' 7 digits (measured ~6e-7).
+    EXPECT_LT(std::sqrt(difference / reference), 1e-4) << name;
   }
 }
 
