@@ -4,6 +4,7 @@
 // linear model and the same time series; the PTO power must be the damper's ½ b ω² |q̂|²; the
 // reduced hydrostatics must be the Hessian of the buoyancy under shapefn's exact kinematics.
 // Units: SI (m, rad, N, N m, W).
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -38,30 +39,47 @@ void replace(std::string& text, const std::string& from, const std::string& to) 
   text.replace(at, from.size(), to);
 }
 
-/// The two databases, built once: the example's substructure coarsened (as scripts/bench_tdsim.sh)
-/// and in deep water; 20 frequencies 0.1…3 rad/s, ω = 0 and ∞, one heading.
+/// The two databases: the example's substructure coarsened (as scripts/bench_tdsim.sh) and in deep
+/// water; 20 frequencies 0.1…3 rad/s, ω = 0 and ∞, one heading. ctest runs every test in its own
+/// process, so they are built once per set of tool binaries (keyed by their times) and shared.
 class Multibody : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test::scratch_dir("tdsim-multibody");
-    std::filesystem::create_directories(dir_ / "db");
+    std::size_t key = std::hash<std::string>{}(test::source_dir().string());
+    for (const char* tool : {"meshes", "shapefn", "bemgen"}) {
+      const auto stamp = std::filesystem::last_write_time(std::filesystem::path(BIN_DIR) / tool);
+      key = key * 31 + static_cast<std::size_t>(stamp.time_since_epoch().count());
+    }
+    dir_ = std::filesystem::temp_directory_path() / fmt::format("howiwaes-test-tdsim-multibody-{:x}", key);
+    if (std::filesystem::exists(dir_ / "complete")) return;
+    const auto work = test::scratch_dir(fmt::format("tdsim-multibody-{}", ::getpid()));
+    build_databases(work);
+    if (HasFatalFailure()) return;
+    std::ofstream(work / "complete") << "done\n";
+    std::error_code ignored;  // another test process may have finished first: then its copy is used
+    std::filesystem::rename(work, dir_, ignored);
+    std::filesystem::remove_all(work, ignored);
+  }
+
+  static void build_databases(const std::filesystem::path& dir) {
+    std::filesystem::create_directories(dir / "db");
     std::string sub = slurp(test::source_dir() / "examples/windwec/substructure-pitching.yaml");
     replace(sub, "panel_size: 1.5", "panel_size: 4.0");
     replace(sub, "panel_size: 0.6", "panel_size: 1.2");
     replace(sub, "depth: 320.0", "depth: inf");
-    std::ofstream(dir_ / "substructure.yaml") << sub;
+    std::ofstream(dir / "substructure.yaml") << sub;
     const auto ok = [](const test::Run& r) { ASSERT_EQ(r.status, 0) << r.err; };
-    const std::string s = (dir_ / "substructure.yaml").string(), mesh = (dir_ / "m.gdf").string();
+    const std::string s = (dir / "substructure.yaml").string(), mesh = (dir / "m.gdf").string();
     ok(test::run_tool("meshes", "build " + s + " -o " + mesh));
-    ok(test::run_tool("shapefn", s + " --mesh " + mesh + " -o " + (dir_ / "m.modes").string()));
+    ok(test::run_tool("shapefn", s + " --mesh " + mesh + " -o " + (dir / "m.modes").string()));
     for (const std::string modes : {"m.modes", "per-component-rigid"}) {
       const std::string name = modes == "m.modes" ? "generalized" : "multibody";
-      std::ofstream(dir_ / (name + ".yaml"))
+      std::ofstream(dir / (name + ".yaml"))
           << "substructure: substructure.yaml\nmesh: m.gdf\nmodes: " << modes
           << "\nfrequencies: {omega: {start: 0.1, stop: 3.0, step: 0.15}}\ninclude_limits: true\n"
              "headings_deg: [0]\noutput: db/"
           << name << "\n";
-      ok(test::run_tool("bemgen", (dir_ / (name + ".yaml")).string() + " --quiet"));
+      ok(test::run_tool("bemgen", (dir / (name + ".yaml")).string() + " --quiet"));
     }
   }
 
@@ -249,11 +267,11 @@ TEST_F(Multibody, RefusesDatabasesThatAreNotPerComponentRigid) {
   EXPECT_NE(message(model("generalized", {"hydro.approach=multibody"})).find("needs 6 per component"),
             std::string::npos);
   // The per-component-rigid files without their sidecar.
+  const auto bare = test::scratch_dir("tdsim-multibody-bare");
   for (const char* ext : {".1", ".3", ".hst"}) {
-    std::filesystem::copy_file(dir_ / "db" / (std::string("multibody") + ext), dir_ / (std::string("bare") + ext),
-                               std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::copy_file(dir_ / "db" / (std::string("multibody") + ext), bare / (std::string("multibody") + ext));
   }
-  EXPECT_NE(message(model("multibody", {"hydro.database=" + (dir_ / "bare").string()})).find("no sidecar"),
+  EXPECT_NE(message(model("multibody", {"hydro.database=" + (bare / "multibody").string()})).find("no sidecar"),
             std::string::npos);
 }
 
