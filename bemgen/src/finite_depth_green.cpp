@@ -15,31 +15,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kEvanescentCount = 128;  // enough for the series down to R = h/10 (kₙR ≥ 40)
 constexpr double kSeriesEnd = 36.0;    // stop the series where kₙR exceeds this: K₀ < 1e-16
 
-// 16-point Gauss–Legendre nodes and weights on [−1, 1] by Newton's method on P₁₆.
-struct GaussLegendre16 {
-  static constexpr int n = 16;
-  std::array<double, n> x{}, w{};
-  GaussLegendre16() {
-    for (int i = 0; i < n; ++i) {
-      double t = std::cos(kPi * (i + 0.75) / (n + 0.5)), dp = 1.0;
-      for (int it = 0; it < 100; ++it) {
-        double p0 = 1.0, p1 = t;
-        for (int k = 2; k <= n; ++k) {
-          const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (t * p1 - p0) / (t * t - 1);
-        const double step = p1 / dp;
-        t -= step;
-        if (std::abs(step) < 1e-16) break;
-      }
-      x[i] = t;
-      w[i] = 2.0 / ((1 - t * t) * dp * dp);
-    }
-  }
-};
-const GaussLegendre16 kRule;
+const GaussRule kRule(16);  // on [0, 1]
 
 // A root of f in [lo, hi] (f(lo), f(hi) of opposite signs) by Newton steps kept inside the bracket.
 template <typename F, typename D>
@@ -196,8 +172,8 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
     const double step = length / pieces;
     for (int s = 0; s < pieces; ++s) {
       const double centre = a + (s + 0.5) * step;
-      for (int q = 0; q < GaussLegendre16::n; ++q) {
-        const double k = centre + 0.5 * step * kRule.x[q], weight = 0.5 * step * kRule.w[q];
+      for (std::size_t q = 0; q < kRule.node.size(); ++q) {
+        const double k = centre + step * (kRule.node[q] - 0.5), weight = step * kRule.weight[q];
         const double decay = std::exp(-2.0 * k * h_);
         images.at(k, decay);
         // The integrand less its slowly decaying deep-water part (for ω = ∞: less −e^{k(z+ζ)}).

@@ -11,10 +11,17 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <vector>
 
 namespace bemgen {
 
 using Complex = std::complex<double>;
+
+/// The n-point Gauss–Legendre rule on [0, 1] (nodes by Newton's method on Pₙ).
+struct GaussRule {
+  explicit GaussRule(int n);
+  std::vector<double> node, weight;
+};
 
 /// e^{z} E₁(z) for complex z ≠ 0 (principal branch, cut along the negative real axis).
 Complex exp_e1(Complex z);
