@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCore>
 #include <cmath>
 #include <numbers>
 
@@ -75,20 +76,24 @@ class LinearTerms final : public ForceModel {
   Eigen::MatrixXd k_, b_;
 };
 
-/// ẋ = A x + B q̇, F = −C x (the fitted realisation of K).
+/// ẋ = A x + B q̇, F = −C x (the fitted realisation of K), with A, B, C kept sparse: A is block
+/// diagonal (one small block per matrix entry), B and C have one non-zero per state.
 class StateSpaceMemory final : public ForceModel {
  public:
-  explicit StateSpaceMemory(const StateSpaceRadiation& fit) : fit_(fit) {}
+  explicit StateSpaceMemory(const StateSpaceRadiation& fit)
+      : states_(fit.state_count()), a_(fit.A.sparseView()), b_(fit.B.sparseView()), c_(fit.C.sparseView()) {}
   std::string name() const override { return "radiation (state-space)"; }
-  int state_count() const override { return fit_.state_count(); }
+  int state_count() const override { return states_; }
   void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& force,
                  Eigen::Ref<Eigen::VectorXd> rates) const override {
-    force += fit_.force(x);
-    rates = fit_.derivative(x, s.v);
+    force.noalias() -= c_ * x;
+    rates.noalias() = a_ * x;
+    rates.noalias() += b_ * s.v;
   }
 
  private:
-  const StateSpaceRadiation& fit_;
+  int states_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> a_, b_, c_;
 };
 
 /// −∫ K(t − τ) q̇(τ) dτ over the state's history.

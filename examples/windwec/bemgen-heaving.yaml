@@ -1,0 +1,13 @@
+# bemgen case: WindWEC heaving (OC3 spar + float on a vertical slider) in 320 m of water, the 6 rigid modes and
+# the slider mode from shapefn, for tdsim (examples/windwec/hydro-heaving.yaml). build it with:
+#   build/bin/meshes build examples/windwec/substructure-heaving.yaml -o out/windwec/heaving.gdf
+#   build/bin/shapefn examples/windwec/substructure-heaving.yaml --mesh out/windwec/heaving.gdf -o out/windwec/heaving.modes
+substructure: substructure-heaving.yaml
+mesh: ../../out/windwec/heaving.gdf
+modes: ../../out/windwec/heaving.modes
+frequencies: {omega: {start: 0.1, stop: 3.0, step: 0.1}}
+include_limits: true                # ω = ∞ only: ω = 0 has no limit in finite depth
+headings_deg: [0, 30]
+irregular_frequencies: none
+reference_length: 1.0
+output: ../../out/windwec/heaving
