@@ -265,6 +265,13 @@ System::System(const ModelConfig& config)
       throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
     }
   }
+  const double depth = config.substructure.water.depth;
+  if (database_.has_sidecar && database_.depth != depth && !(std::isinf(depth) && std::isinf(database_.depth))) {
+    throw meshes::InputError(
+        fmt::format("{}: the database '{}' was computed for a water depth of {} m but the "
+                    "substructure's water is {} m deep",
+                    config.hydro.where, config.hydro.database.string(), database_.depth, depth));
+  }
   if (database_.has_sidecar) {
     for (int k = 0; k < std::min(n, database_.mode_count()); ++k) {
       const bool rotation = dof_is_rotation(k);
@@ -380,8 +387,14 @@ Eigen::MatrixXd resolve_matrix(const System& system, const NamedMatrix& m) {
     return *m.full;
   }
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXi given = Eigen::MatrixXi::Zero(n, n);
   for (const auto& e : m.entries) {
     const int i = system.dof_index(e.row, e.where), j = system.dof_index(e.column, e.where);
+    if (given(i, j)++) {
+      throw meshes::InputError(fmt::format("{}: the pair {}-{} is given twice (a pair sets both (i, j) and (j, i))",
+                                           e.where, e.row, e.column));
+    }
+    given(j, i) = given(i, j);
     out(i, j) = e.value;
     out(j, i) = e.value;
   }
