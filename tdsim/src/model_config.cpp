@@ -148,7 +148,6 @@ Mooring parse_mooring(const ConfigNode& node) {
     node.child("type").fail(fmt::format("unknown mooring type '{}' (expected linear)", type));
   }
   Mooring m;
-  m.present = true;
   if (const auto k = node.optional_child("stiffness")) m.stiffness = parse_named_matrix(*k);
   if (const auto f = node.optional_child("force")) m.force = parse_named_vector(*f);
   return m;

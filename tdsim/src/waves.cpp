@@ -66,7 +66,7 @@ double jonswap_density(double omega, double hs, double tp, double gamma) {
 }
 
 WaveField::WaveField(const Waves& waves, double duration, double ramp, double depth, double gravity)
-    : duration_(duration), depth_(depth), gravity_(gravity), heading_(waves.heading_deg * pi / 180.0), ramp_(ramp) {
+    : depth_(depth), gravity_(gravity), heading_(waves.heading_deg * pi / 180.0), ramp_(ramp) {
   double highest = 0.0;
   switch (waves.type) {
     case Waves::Type::Still:

@@ -72,7 +72,6 @@ struct Pto {
 };
 
 struct Mooring {
-  bool present = false;
   NamedMatrix stiffness;
   NamedVector force;  ///< at zero offset
 };

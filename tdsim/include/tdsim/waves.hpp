@@ -55,7 +55,7 @@ class WaveField {
   std::complex<double> elevation_transfer(double omega, double x, double y) const;
 
  private:
-  double duration_, depth_, gravity_, heading_, ramp_;
+  double depth_, gravity_, heading_, ramp_;
   double delta_omega_ = 0.0, sample_step_ = 0.0;
   std::vector<std::complex<double>> amplitudes_;
 };
