@@ -8,13 +8,13 @@
 
 namespace shapefn {
 
-namespace {
-
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;
   m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return m;
 }
+
+namespace {
 
 // "x", "y", "z" for an axis along a coordinate axis (either sign), "" otherwise.
 std::string axis_letter(const Eigen::Vector3d& axis) {
@@ -115,9 +115,6 @@ Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& s, const st
   return m;
 }
 
-namespace {
-
-// The joint's contribution at q: translation t and rotation vector θ of the WEC relative to the platform.
 void joint_motion(const std::vector<GeneralizedMode>& modes, int component, const Eigen::VectorXd& q,
                   Eigen::Vector3d& translation, Eigen::Vector3d& rotation) {
   translation.setZero();
@@ -134,13 +131,14 @@ Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector) {
   return Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix();
 }
 
-// The joint point of a component (any of its modes; all share the joint's point).
 Eigen::Vector3d joint_point(const std::vector<GeneralizedMode>& modes, int component) {
   for (const auto& m : modes) {
     if (m.component == component) return m.point;
   }
   return Eigen::Vector3d::Zero();
 }
+
+namespace {
 
 // The second-order part of the z coordinate of a moved point, from R(v) = I + [v]× + ½[v]×² + O(3).
 double second_order_height(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes, int component,

@@ -172,18 +172,22 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.statistics.assign(r.channels.size(), Statistics{});
   for (std::size_t c = 0; c < r.channels.size(); ++c) {
-    double sum = 0.0, squares = 0.0, lo = INFINITY, hi = -INFINITY;
+    // Two passes: the mean, then the spread about it (no cancellation for a large mean).
+    double sum = 0.0, lo = INFINITY, hi = -INFINITY;
     long count = 0;
     for (const auto& row : r.rows) {
       if (row[0] < o.discard - 1e-9) continue;
       sum += row[c];
-      squares += row[c] * row[c];
       lo = std::min(lo, row[c]);
       hi = std::max(hi, row[c]);
       ++count;
     }
     const double mean = count ? sum / count : 0.0;
-    r.statistics[c] = {mean, count ? std::sqrt(std::max(0.0, squares / count - mean * mean)) : 0.0, lo, hi};
+    double squares = 0.0;
+    for (const auto& row : r.rows) {
+      if (row[0] >= o.discard - 1e-9) squares += (row[c] - mean) * (row[c] - mean);
+    }
+    r.statistics[c] = {mean, count ? std::sqrt(squares / count) : 0.0, lo, hi};
   }
   r.final_state = s;
   return r;

@@ -10,25 +10,9 @@
 
 namespace tdsim {
 
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return s;
-}
-
-}  // namespace
-
-Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle == 0.0) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
-}
-
 Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
   const double a = phi.norm();
-  const Eigen::Matrix3d s = skew(phi);
+  const Eigen::Matrix3d s = shapefn::cross_matrix(phi);
   // Series below 1e-4 rad: the closed form loses digits to cancellation there.
   const double c1 = a < 1e-4 ? 0.5 - a * a / 24.0 : (1.0 - std::cos(a)) / (a * a);
   const double c2 = a < 1e-4 ? 1.0 / 6.0 - a * a / 120.0 : (a - std::sin(a)) / (a * a * a);
@@ -65,11 +49,8 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
 
 Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {
   JointMotion m;
-  for (int k = 0; k < static_cast<int>(modes_.size()); ++k) {
-    if (modes_[k].component != component) continue;
-    m.point = modes_[k].point;
-    (modes_[k].kind == shapefn::ModeKind::Translation ? m.translation : m.rotation) += q[6 + k] * modes_[k].axis;
-  }
+  shapefn::joint_motion(modes_, component, q, m.translation, m.rotation);
+  m.point = shapefn::joint_point(modes_, component);
   return m;
 }
 
@@ -93,7 +74,7 @@ Jacobian Structure::jacobian(int component, const Eigen::VectorXd& q, const Eige
   const Eigen::Matrix3d jl_joint = left_jacobian(jm.rotation);
   Jacobian j = Jacobian::Zero(6, n_);
   j.block<3, 3>(0, 0).setIdentity();
-  j.block<3, 3>(0, 3) = -skew(arm_platform) * jl_platform;
+  j.block<3, 3>(0, 3) = -shapefn::cross_matrix(arm_platform) * jl_platform;
   j.block<3, 3>(3, 3) = jl_platform;
   for (int k = 0; k < static_cast<int>(modes_.size()); ++k) {
     if (modes_[k].component != component) continue;

@@ -157,24 +157,33 @@ double ramp_factor(double ramp, double t) {
 
 double WaveField::ramp(double t) const { return ramp_factor(ramp_, t); }
 
-void WaveField::Responses::at(double t, double* out) const {
+WaveField::Responses::Stencil WaveField::Responses::stencil(double t) const {
   const auto n = static_cast<long>(values.size()) / std::max(count, 1);
   const double s = t / step;
   const auto i = static_cast<long>(std::floor(s));
   const double u = s - static_cast<double>(i);
-  // Catmull-Rom weights of the samples i − 1 … i + 2.
-  const double w0 = 0.5 * u * (-1.0 + u * (2.0 - u)), w1 = 1.0 + 0.5 * u * u * (-5.0 + 3.0 * u);
-  const double w2 = 0.5 * u * (1.0 + u * (4.0 - 3.0 * u)), w3 = 0.5 * u * u * (u - 1.0);
-  const auto row = [&](long k) { return values.data() + (((k % n) + n) % n) * count; };
-  const double *p0 = row(i - 1), *p1 = row(i), *p2 = row(i + 1), *p3 = row(i + 2);
+  Stencil st;
+  // Catmull-Rom weights of the samples i − 1 … i + 2 (periodic), times the ramp.
   const double r = ramp_factor(ramp, t);
-  for (int k = 0; k < count; ++k) out[k] = r * (w0 * p0[k] + w1 * p1[k] + w2 * p2[k] + w3 * p3[k]);
+  st.weight = {r * 0.5 * u * (-1.0 + u * (2.0 - u)), r * (1.0 + 0.5 * u * u * (-5.0 + 3.0 * u)),
+               r * 0.5 * u * (1.0 + u * (4.0 - 3.0 * u)), r * 0.5 * u * u * (u - 1.0)};
+  for (int k = 0; k < 4; ++k) st.row[k] = values.data() + (((i - 1 + k) % n + n) % n) * count;
+  return st;
+}
+
+void WaveField::Responses::at(double t, double* out) const {
+  const Stencil st = stencil(t);
+  for (int k = 0; k < count; ++k) {
+    out[k] = st.weight[0] * st.row[0][k] + st.weight[1] * st.row[1][k] + st.weight[2] * st.row[2][k] +
+             st.weight[3] * st.row[3][k];
+  }
 }
 
 double WaveField::Responses::at(double t, int response) const {
-  std::vector<double> all(static_cast<std::size_t>(count));
-  at(t, all.data());
-  return all[static_cast<std::size_t>(response)];
+  const Stencil st = stencil(t);
+  double v = 0.0;
+  for (int k = 0; k < 4; ++k) v += st.weight[k] * st.row[k][response];
+  return v;
 }
 
 WaveField::Responses WaveField::sample(

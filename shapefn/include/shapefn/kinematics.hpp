@@ -56,6 +56,17 @@ Eigen::Vector3d moved_point(const meshes::Substructure& substructure, const std:
 /// hydrostatics is).
 Eigen::MatrixXd gravity_stiffness(const meshes::Substructure& substructure, const std::vector<GeneralizedMode>& modes);
 
+/// [v]×, the matrix of the cross product v × ·.
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v);
+/// Rotation matrix of a rotation vector (rad).
+Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector);
+/// The joint's motion of `component` at q, relative to the platform: the translation t (m) and the
+/// rotation vector θ (rad) about the joint point (zero for the platform).
+void joint_motion(const std::vector<GeneralizedMode>& modes, int component, const Eigen::VectorXd& q,
+                  Eigen::Vector3d& translation, Eigen::Vector3d& rotation);
+/// The joint point of a component (any of its modes; all share it), or 0 when it has none.
+Eigen::Vector3d joint_point(const std::vector<GeneralizedMode>& modes, int component);
+
 /// Total mass (kg) and centre of gravity (m, global) of the components.
 std::pair<double, Eigen::Vector3d> mass_centre(const meshes::Substructure& substructure);
 

@@ -61,8 +61,8 @@ class Structure {
   int n_ = 0;
 };
 
-/// Rotation matrix of a rotation vector, and the left Jacobian J_l (ω = J_l(φ) φ̇ in world axes).
-Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector);
+using shapefn::rotation_matrix;
+/// The left Jacobian J_l of a rotation vector: ω = J_l(φ) φ̇ in world axes.
 Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
 
 }  // namespace tdsim

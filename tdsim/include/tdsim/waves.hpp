@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <complex>
 #include <functional>
 #include <vector>
@@ -46,6 +47,13 @@ class WaveField {
     /// Every response at t (cubic Catmull-Rom interpolation, periodic), times the ramp, into out[0..count).
     void at(double t, double* out) const;
     double at(double t, int response) const;
+
+   private:
+    struct Stencil {
+      std::array<const double*, 4> row;
+      std::array<double, 4> weight;
+    };
+    Stencil stencil(double t) const;
   };
   /// Samples `count` responses at once; `transfer(omega, out)` fills H_r(ω) for r < count.
   Responses sample(int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const;
