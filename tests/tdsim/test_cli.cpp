@@ -90,8 +90,8 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   };
   expect("run " + oc3_arguments(dir, "--set simulation.dt=0"), "expected a positive number");
   expect("run " + oc3_arguments(dir, "--set hydro.colour=red"), "unknown key 'colour'");
+  if (test::shared_data().empty()) return;  // the rest needs the database
   expect("run " + oc3_arguments(dir, "--set pto=[{dof:\\ wec_ry,\\ damping:\\ 1.0}]"), "unknown DOF 'wec_ry'");
-  if (test::shared_data().empty()) return;
   expect("run " + oc3_arguments(dir, "--set \"hydro.additional_damping={surge: 1.0, surge-surge: 2.0}\""),
          "given twice");
   // The 7-DOF WindWEC substructure on the 6-DOF spar database.
