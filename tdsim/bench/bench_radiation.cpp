@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
              transform, fit);
   fmt::print(
       "  fit: {} states, tolerance used {}, max K RMS error {:.2e}, max H error {:.2e}, min scaled dissipation "
-      "{:.1e}\n",
+      "{:.1e} before the residue correction ({:.1e} of K), {:.1e} after\n",
       ss.state_count(), ss.tolerance, ss.max_relative_rms_error, ss.max_relative_transfer_error,
-      ss.min_scaled_dissipation);
+      ss.raw_scaled_dissipation, ss.passivity_change, ss.scaled_dissipation);
 
   const auto db7 = seven_modes(spar);
   const auto k7 = tdsim::retardation_functions(db7, {0.05, 60.0});

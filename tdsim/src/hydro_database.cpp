@@ -330,12 +330,15 @@ Eigen::MatrixXd HydroDatabase::damping_tail_exponents() const {
   Eigen::MatrixXd p = Eigen::MatrixXd::Constant(mode_count(), mode_count(), 3.0);
   if (inner == last) return p;
   for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    for (Eigen::Index j = 0; j < p.cols(); ++j) {
-      const double outer_b = damping[last](i, j), inner_b = damping[inner](i, j);
-      if (outer_b * inner_b > 0.0) {
-        p(i, j) = std::clamp(std::log(inner_b / outer_b) / std::log(omega(last) / omega(inner)), 2.0, 8.0);
-      }
+    const double outer_b = damping[last](i, i), inner_b = damping[inner](i, i);
+    if (outer_b * inner_b > 0.0) {
+      p(i, i) = std::clamp(std::log(inner_b / outer_b) / std::log(omega(last) / omega(inner)), 2.0, 8.0);
     }
+  }
+  // Off-diagonals decay at the diagonals' mean rate: the tail is then P B(ω_max) P with
+  // P = diag((ω_max/ω)^{p_i/2}), positive semidefinite whenever B(ω_max) is.
+  for (Eigen::Index i = 0; i < p.rows(); ++i) {
+    for (Eigen::Index j = 0; j < p.cols(); ++j) p(i, j) = 0.5 * (p(i, i) + p(j, j));
   }
   return p;
 }

@@ -5,9 +5,13 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
+#include <optional>
+#include <set>
 
 #include "meshes/error.hpp"
 
@@ -220,7 +224,6 @@ Eigen::MatrixXcd StateSpaceRadiation::transfer(double omega) const {
         shifted.partialPivLu().solve(B.block(blk.offset, blk.col, blk.order, 1).cast<std::complex<double>>());
     h(blk.row, blk.col) = (C.block(blk.row, blk.offset, 1, blk.order).cast<std::complex<double>>() * solved)(0);
   }
-  if (feedthrough.size() == n) h.diagonal() += feedthrough.cast<std::complex<double>>();
   return h;
 }
 
@@ -234,9 +237,8 @@ Eigen::VectorXd StateSpaceRadiation::derivative(const Eigen::VectorXd& x, const 
   return dx;
 }
 
-Eigen::VectorXd StateSpaceRadiation::force(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const {
+Eigen::VectorXd StateSpaceRadiation::force(const Eigen::VectorXd& x) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(C.rows());
-  if (feedthrough.size() == C.rows()) f -= feedthrough.cwiseProduct(velocity);
   for (const auto& blk : blocks) {
     f(blk.row) -= C.row(blk.row).segment(blk.offset, blk.order).dot(x.segment(blk.offset, blk.order));
   }
@@ -410,6 +412,7 @@ class EntryFitter {
     if (!best) throw meshes::Error("no stable realisation");
     return *by_order_[*best];
   }
+  const EntryData& data() const { return data_; }
 
  private:
   EntryData data_;
@@ -425,27 +428,269 @@ class EntryFitter {
 
 namespace {
 
-/// The dissipation check, scaled so that translations and rotations weigh alike: λ_min of
-/// S B_fit(ω) S over the grid, B_fit = sym Re H(iω), S = diag(1/√max_ω B_fit,ii), and max_ω B_fit,ii.
-struct Dissipation {
-  double lowest = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd diagonal_peak;
+/// Passivity by residue perturbation (after Gustavsen & Semlyen, IEEE Trans. Power Systems 16(1),
+/// 2001): the poles stay, and the residues of every entry move by the least change of the scaled K
+/// over its samples — Σ_e s_i² s_j² ‖Φ_e Δc_e‖², Φ_e the sample basis, S = diag(s) = diag(1/√max_ω
+/// B_fit,ii) — that lifts each negative eigenvalue of S B_fit(ω) S, B_fit = sym Re H(iω), on the grid
+/// to a small positive margin. Δc_e = N_e Δy_e keeps B_fit(0) = 0. The eigenvalues are linearised
+/// (∂λ = vᵀ S ΔB S v) at the deepest point of every negative band, the quadratic programme is solved
+/// by Hildreth's dual coordinate ascent, and the whole is repeated until no eigenvalue on the grid,
+/// nor between its points, is negative.
+class PassivityEnforcement {
+ public:
+  PassivityEnforcement(std::vector<EntryFit>& fits, const std::vector<std::pair<Eigen::Index, Eigen::Index>>& entries,
+                       Eigen::Index n, std::vector<double> grid, Eigen::Index samples, double dt)
+      : fits_(fits), entries_(entries), n_(n) {
+    for (const auto& fit : fits_) {
+      Entry e;
+      e.complement = zero_integral_complement(fit.poles, fit.c.size());
+      e.basis = sample_basis(fit.poles, samples, dt);
+      e.start = fit.c;
+      entries_data_.push_back(std::move(e));
+    }
+    set_grid(std::move(grid));
+    scale_ = Eigen::VectorXd::Zero(n_);
+    for (std::size_t g = 0; g < grid_.size(); ++g) scale_ = scale_.cwiseMax(damping(g).diagonal());
+    scale_ = scale_.unaryExpr([](double p) { return p > 0.0 ? 1.0 / std::sqrt(p) : 0.0; });
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      auto& d = entries_data_[e];
+      const auto [i, j] = entries_[e];
+      const Eigen::MatrixXd projected = d.basis * d.complement;
+      Eigen::MatrixXd cost = std::pow(scale_(i) * scale_(j), 2) * projected.transpose() * projected / double(samples);
+      cost.diagonal().array() += 1e-12 * cost.trace() + std::numeric_limits<double>::min();
+      d.cost_inverse = cost.llt().solve(Eigen::MatrixXd::Identity(cost.rows(), cost.cols()));
+    }
+  }
+
+  /// min over the grid of the smallest eigenvalue of S B_fit S.
+  double lowest() const {
+    double low = std::numeric_limits<double>::infinity();
+    for (std::size_t g = 0; g < grid_.size(); ++g) low = std::min(low, scaled_eigen(grid_[g], g).eigenvalues()(0));
+    return low;
+  }
+
+  /// Corrects the fits' residues; returns whether no eigenvalue is left below −kNegligible.
+  bool enforce() {
+    std::set<double> watched;  // frequencies kept constrained once they have been the deepest of a band
+    for (int iteration = 0; iteration < kIterations; ++iteration) {
+      std::vector<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eigen;
+      for (std::size_t g = 0; g < grid_.size(); ++g) eigen.push_back(scaled_eigen(grid_[g], g));
+      auto lambda = [&](std::size_t g) { return eigen[g].eigenvalues()(0); };
+      bool negative = false;
+      for (std::size_t g = 1; g < grid_.size(); ++g) {  // ω = 0: B_fit(0) = 0 whatever the correction
+        if (lambda(g) < -kNegligible) negative = true;
+        if (lambda(g) < 0.0 && (g == 1 || lambda(g - 1) >= lambda(g)) &&
+            (g + 1 == grid_.size() || lambda(g + 1) > lambda(g))) {
+          watched.insert(grid_[g]);
+        }
+      }
+      if (!negative && !refine()) return true;
+      if (!negative) continue;  // the refined grid is checked in the next pass
+      std::vector<Eigen::VectorXd> rows;
+      std::vector<double> bounds;
+      for (std::size_t g = 1; g < grid_.size(); ++g) {
+        if (!watched.contains(grid_[g])) continue;
+        const Eigen::VectorXd& values = eigen[g].eigenvalues();
+        const Eigen::MatrixXd& vectors = eigen[g].eigenvectors();
+        const double margin = kMargin * std::max(values(n_ - 1), 0.0);
+        Eigen::Index low = 0;
+        while (low < n_ && values(low) < 2.0 * margin) ++low;
+        // uᵀ(B + ΔB)u ≥ margin along each eigenvector of the low ones and along their pairwise sums and
+        // differences: with (near-)equal eigenvalues (a symmetric body's surge–pitch and sway–roll)
+        // the eigenvectors alone leave the cross terms free.
+        auto constrain = [&](const Eigen::VectorXd& u) {
+          Eigen::VectorXd row = eigenvalue_gradient(g, u);
+          if (row.isZero(0.0)) return;  // a DOF without memory
+          rows.push_back(std::move(row));
+          bounds.push_back(margin - u.dot(values.head(low).asDiagonal() * (vectors.leftCols(low).transpose() * u)));
+        };
+        for (Eigen::Index m = 0; m < low; ++m) {
+          constrain(vectors.col(m));
+          for (Eigen::Index other = m + 1; other < low; ++other) {
+            constrain((vectors.col(m) + vectors.col(other)) / std::sqrt(2.0));
+            constrain((vectors.col(m) - vectors.col(other)) / std::sqrt(2.0));
+          }
+        }
+      }
+      apply(solve(rows, bounds));
+    }
+    return lowest() >= -kNegligible;
+  }
+
+  /// Max over the entries of the RMS change of K the correction made, relative to each entry's max |K|.
+  double change(const std::vector<const EntryData*>& data) const {
+    double worst = 0.0;
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      const auto& d = entries_data_[e];
+      const Eigen::VectorXd delta = d.basis * (fits_[e].c - d.start);
+      worst = std::max(worst,
+                       std::sqrt(delta.squaredNorm() / double(delta.size())) / data[e]->samples.cwiseAbs().maxCoeff());
+    }
+    return worst;
+  }
+  const Eigen::MatrixXd& basis(std::size_t e) const { return entries_data_[e].basis; }
+
+  static constexpr double kNegligible = 1e-9;  ///< scaled: round-off next to peak diagonals of 1
+  static constexpr double kMargin = 1e-3;      ///< of the largest scaled eigenvalue at that frequency
+  static constexpr int kIterations = 200;
+
+ private:
+  struct Entry {
+    Eigen::MatrixXd complement, basis;
+    Eigen::MatrixXd real_rows;  ///< Re φ(iω_g) per grid point (grid × order)
+    Eigen::VectorXd start;
+    Eigen::MatrixXd cost_inverse;  ///< W_e⁻¹, W_e the entry's block of the cost
+  };
+
+  void set_grid(std::vector<double> grid) {
+    grid_ = std::move(grid);
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      auto& d = entries_data_[e];
+      d.real_rows.resize(Eigen::Index(grid_.size()), fits_[e].c.size());
+      for (std::size_t g = 0; g < grid_.size(); ++g)
+        d.real_rows.row(Eigen::Index(g)) = fits_[e].transfer_row(grid_[g]).real();
+    }
+  }
+  /// Adds the geometric midpoints where the smallest eigenvalue is negative; false when there is none.
+  bool refine() {
+    std::vector<double> grid = grid_;
+    for (std::size_t g = 1; g + 1 < grid_.size(); ++g) {
+      const double middle = std::sqrt(grid_[g] * grid_[g + 1]);
+      if (scaled_eigen(middle).eigenvalues()(0) < -kNegligible) grid.push_back(middle);
+    }
+    if (grid.size() == grid_.size()) return false;
+    std::sort(grid.begin(), grid.end());
+    set_grid(std::move(grid));
+    return true;
+  }
+
+  /// sym Re H at ω (the grid's stored rows when `g` is given).
+  Eigen::MatrixXd damping(std::size_t g) const { return damping(grid_[g], g); }
+  Eigen::MatrixXd damping(double omega, std::optional<std::size_t> g = std::nullopt) const {
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n_, n_);
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      const double value =
+          g ? entries_data_[e].real_rows.row(Eigen::Index(*g)).dot(fits_[e].c) : fits_[e].transfer(omega).real();
+      b(entries_[e].first, entries_[e].second) += value;
+    }
+    return 0.5 * (b + b.transpose());
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> scaled_eigen(double omega,
+                                                              std::optional<std::size_t> g = std::nullopt) const {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scale_.asDiagonal() * damping(omega, g) *
+                                                          scale_.asDiagonal());
+  }
+  /// ∂(vᵀ S B_fit S v)/∂y for a unit vector v: entry (i, j) contributes v_i v_j s_i s_j Re φ N.
+  Eigen::VectorXd eigenvalue_gradient(std::size_t g, const Eigen::VectorXd& v) const {
+    Eigen::VectorXd row(variables());
+    Eigen::Index offset = 0;
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      const auto& d = entries_data_[e];
+      const auto [i, j] = entries_[e];
+      const Eigen::Index size = d.complement.cols();
+      row.segment(offset, size) =
+          v(i) * v(j) * scale_(i) * scale_(j) * (d.real_rows.row(Eigen::Index(g)) * d.complement).transpose();
+      offset += size;
+    }
+    return row;
+  }
+  Eigen::Index variables() const {
+    Eigen::Index count = 0;
+    for (const auto& d : entries_data_) count += d.complement.cols();
+    return count;
+  }
+  /// min ½ yᵀ W y subject to G y ≥ h, through its dual min_{μ ≥ 0} ½ μᵀ Q μ − hᵀμ, Q = G W⁻¹ Gᵀ, by the
+  /// active-set method of Lawson & Hanson's NNLS (Solving Least Squares Problems, 1974, ch. 23): exact
+  /// where coordinate ascent crawls, as the gradients at neighbouring frequencies are nearly parallel.
+  Eigen::VectorXd solve(const std::vector<Eigen::VectorXd>& rows, const std::vector<double>& bounds) const {
+    const Eigen::Index m = Eigen::Index(rows.size()), count = variables();
+    Eigen::MatrixXd g(m, count), w_inverse_gt(count, m);
+    for (Eigen::Index r = 0; r < m; ++r) g.row(r) = rows[std::size_t(r)].transpose();
+    Eigen::Index offset = 0;
+    for (const auto& d : entries_data_) {
+      const Eigen::Index size = d.complement.cols();
+      w_inverse_gt.middleRows(offset, size) = d.cost_inverse * g.middleCols(offset, size).transpose();
+      offset += size;
+    }
+    const Eigen::MatrixXd q = g * w_inverse_gt;
+    const Eigen::Map<const Eigen::VectorXd> h(bounds.data(), m);
+    const double tolerance = 1e-10 * h.cwiseAbs().maxCoeff();
+    Eigen::VectorXd mu = Eigen::VectorXd::Zero(m);
+    std::vector<bool> free(std::size_t(m), false);
+    Eigen::Index rejected = -1;  // the last multiplier that entered and left at once
+    for (Eigen::Index outer = 0; outer < 3 * m; ++outer) {
+      const Eigen::VectorXd descent = h - q * mu;
+      Eigen::Index entering = -1;
+      for (Eigen::Index r = 0; r < m; ++r) {
+        if (!free[std::size_t(r)] && descent(r) > tolerance && (entering < 0 || descent(r) > descent(entering)))
+          entering = r;
+      }
+      if (entering < 0 || entering == rejected) break;  // round-off: it cannot enter after all
+      free[std::size_t(entering)] = true;
+      for (Eigen::Index inner = 0; inner < m; ++inner) {
+        std::vector<Eigen::Index> set;
+        for (Eigen::Index r = 0; r < m; ++r)
+          if (free[std::size_t(r)]) set.push_back(r);
+        if (set.empty()) break;
+        const Eigen::VectorXd z_set = q(set, set).completeOrthogonalDecomposition().solve(h(set).eval());
+        Eigen::VectorXd z = Eigen::VectorXd::Zero(m);
+        z(set) = z_set;
+        if (z_set.minCoeff() > 0.0) {
+          mu = z;
+          break;
+        }
+        // Back along μ → z to where the first free multiplier reaches zero; it leaves the set.
+        double step = 1.0;
+        for (Eigen::Index r : set)
+          if (z(r) <= 0.0) step = std::min(step, mu(r) / (mu(r) - z(r)));
+        mu += step * (z - mu);
+        for (Eigen::Index r : set)
+          if (mu(r) <= 0.0 || (z(r) <= 0.0 && mu(r) <= 1e-14 * mu.cwiseAbs().maxCoeff())) {
+            free[std::size_t(r)] = false;
+            mu(r) = 0.0;
+            if (r == entering) rejected = r;
+          }
+      }
+    }
+    return w_inverse_gt * mu;
+  }
+  void apply(const Eigen::VectorXd& y) {
+    Eigen::Index offset = 0;
+    for (std::size_t e = 0; e < fits_.size(); ++e) {
+      const auto& d = entries_data_[e];
+      fits_[e].c += d.complement * y.segment(offset, d.complement.cols());
+      offset += d.complement.cols();
+    }
+  }
+
+  std::vector<EntryFit>& fits_;
+  const std::vector<std::pair<Eigen::Index, Eigen::Index>>& entries_;
+  Eigen::Index n_;
+  std::vector<double> grid_;
+  std::vector<Entry> entries_data_;
+  Eigen::VectorXd scale_;
 };
-Dissipation dissipation(const StateSpaceRadiation& ss, const Eigen::VectorXd& grid) {
-  const Eigen::Index n = ss.C.rows();
-  std::vector<Eigen::MatrixXd> b_fit;
-  Dissipation d{std::numeric_limits<double>::infinity(), Eigen::VectorXd::Zero(n)};
-  for (Eigen::Index g = 0; g < grid.size(); ++g) {
-    const Eigen::MatrixXd re = ss.transfer(grid(g)).real();
-    b_fit.push_back(0.5 * (re + re.transpose()));
-    d.diagonal_peak = d.diagonal_peak.cwiseMax(b_fit.back().diagonal());
+
+/// The passivity grid: the check grid, down to 10⁻³ of its first frequency (B_fit ∝ ω² there), on to
+/// 100 π/dt (where B_fit only decays), and five points across the half-power band of every resonant
+/// pole, where B_fit can turn faster than the grid.
+std::vector<double> passivity_grid(const Eigen::VectorXd& check, const std::vector<EntryFit>& fits) {
+  std::vector<double> w(check.data(), check.data() + check.size());
+  const double bottom = check(1), top = check(check.size() - 1);
+  for (int g = 1; g <= 30; ++g) w.push_back(bottom * std::pow(1e-3, double(g) / 30.0));
+  for (int g = 1; g <= 60; ++g) w.push_back(top * std::pow(100.0, double(g) / 60.0));
+  for (const auto& fit : fits) {
+    for (const auto& s : fit.poles) {
+      if (s.imag() == 0.0) continue;
+      for (double offset : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+        const double omega = s.imag() + offset * std::abs(s.real());
+        if (omega > 0.0) w.push_back(omega);
+      }
+    }
   }
-  const Eigen::VectorXd scale = d.diagonal_peak.unaryExpr([](double p) { return p > 0.0 ? 1.0 / std::sqrt(p) : 0.0; });
-  for (const auto& b : b_fit) {
-    const Eigen::MatrixXd scaled = scale.asDiagonal() * b * scale.asDiagonal();
-    d.lowest = std::min(d.lowest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues()(0));
-  }
-  return d;
+  std::sort(w.begin(), w.end());
+  w.erase(std::unique(w.begin(), w.end()), w.end());
+  return w;
 }
 
 }  // namespace
@@ -490,53 +735,58 @@ StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSp
     for (Eigen::Index s = 0; s < count; ++s) data.samples(s) = k.values[std::size_t(s)](i, j);
     fitters.emplace_back(std::move(data), grid, k.dt);
   }
-  // Fit to the stated tolerance; while the result is indefinite by more than kMaxFeedthrough, tighten
-  // it (errors of a few per cent where B(ω) is near singular or near zero are what makes B_fit
-  // indefinite); the rest is lifted by a diagonal damping D = −λ diag(max B_fit,ii), under which
-  // S (B_fit + D) S = S B_fit S − λ I ≥ 0 on the grid.
+  // Fit to the stated tolerance and correct the residues until dissipative. A fit of few poles may
+  // need a correction beyond the tolerance (its residues move the whole curve); then the tolerance
+  // is tightened (up to 4 halvings) and the more accurate fit corrected instead.
   StateSpaceRadiation ss;
-  Dissipation check;
   StateSpaceOptions attempt = options;
   for (int tightening = 0; tightening <= 4; ++tightening, attempt.tolerance *= 0.5) {
-    ss = StateSpaceRadiation{};
-    ss.tolerance = attempt.tolerance;
-    ss.entry_order.assign(std::size_t(n * n), 0);
-    std::vector<std::pair<StateSpaceRadiation::Block, const EntryFit*>> fits;
-    int states = 0;
+    std::vector<EntryFit> fits;
+    std::vector<const EntryData*> data;
     for (std::size_t e = 0; e < entries.size(); ++e) {
-      const auto [i, j] = entries[e];
-      const EntryFit* fit = nullptr;
       try {
-        fit = &fitters[e].fit(attempt);
+        fits.push_back(fitters[e].fit(attempt));
       } catch (const meshes::Error&) {
         throw meshes::Error(fmt::format("the retardation function K({},{}) has no stable realisation up to order {}",
-                                        i + 1, j + 1, options.max_order));
+                                        entries[e].first + 1, entries[e].second + 1, options.max_order));
       }
-      const int order = int(fit->a.rows());
+      data.push_back(&fitters[e].data());
+    }
+    std::vector<double> raw_errors;
+    for (const auto& fit : fits) raw_errors.push_back(fit.error());
+    PassivityEnforcement passivity(fits, entries, n, passivity_grid(grid, fits), count, k.dt);
+    ss = StateSpaceRadiation{};
+    ss.tolerance = attempt.tolerance;
+    ss.raw_scaled_dissipation = passivity.lowest();
+    ss.dissipative = passivity.enforce();
+    ss.scaled_dissipation = passivity.lowest();
+    ss.passivity_change = passivity.change(data);
+
+    ss.entry_order.assign(std::size_t(n * n), 0);
+    int states = 0;
+    bool within = true;  // each entry's error after the correction, against the stated tolerance
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      measure_errors(fits[e], passivity.basis(e), *data[e], grid);
+      within = within && fits[e].error() <= std::max(attempt.tolerance, raw_errors[e]);
+      const auto [i, j] = entries[e];
+      const int order = int(fits[e].a.rows());
       ss.entry_order[std::size_t(i * n + j)] = order;
-      ss.max_relative_rms_error = std::max(ss.max_relative_rms_error, fit->rms_error);
-      ss.max_relative_transfer_error = std::max(ss.max_relative_transfer_error, fit->transfer_error);
-      fits.push_back({{int(i), int(j), states, order}, fit});
+      ss.max_relative_rms_error = std::max(ss.max_relative_rms_error, fits[e].rms_error);
+      ss.max_relative_transfer_error = std::max(ss.max_relative_transfer_error, fits[e].transfer_error);
+      ss.blocks.push_back({int(i), int(j), states, order});
       states += order;
     }
     ss.A = Eigen::MatrixXd::Zero(states, states);
     ss.B = Eigen::MatrixXd::Zero(states, n);
     ss.C = Eigen::MatrixXd::Zero(n, states);
-    for (const auto& [blk, fit] : fits) {
-      ss.A.block(blk.offset, blk.offset, blk.order, blk.order) = fit->a;
-      ss.B.block(blk.offset, blk.col, blk.order, 1) = fit->b;
-      ss.C.block(blk.row, blk.offset, 1, blk.order) = fit->c.transpose();
-      ss.blocks.push_back(blk);
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      const auto& blk = ss.blocks[e];
+      ss.A.block(blk.offset, blk.offset, blk.order, blk.order) = fits[e].a;
+      ss.B.block(blk.offset, blk.col, blk.order, 1) = fits[e].b;
+      ss.C.block(blk.row, blk.offset, 1, blk.order) = fits[e].c.transpose();
     }
-    check = dissipation(ss, grid);
-    if (check.lowest >= -StateSpaceRadiation::kMaxFeedthrough) break;
+    if (ss.dissipative && within) break;
   }
-  ss.min_scaled_dissipation = check.lowest;
-  ss.feedthrough = Eigen::VectorXd::Zero(n);
-  if (check.lowest < 0.0 && check.lowest >= -StateSpaceRadiation::kMaxFeedthrough) {
-    ss.feedthrough = -check.lowest * check.diagonal_peak;
-  }
-  ss.dissipative = check.lowest >= -StateSpaceRadiation::kMaxFeedthrough;
   return ss;
 }
 

@@ -109,13 +109,11 @@ class StateSpaceMemory final : public ForceModel {
         row_[std::size_t(k)] = blk.row;
       }
     }
-    feedthrough_ = fit.feedthrough.size() == fit.C.rows() ? fit.feedthrough : Eigen::VectorXd::Zero(fit.C.rows());
   }
   std::string name() const override { return "radiation (state-space)"; }
   int state_count() const override { return int(diagonal_.size()); }
   void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& force,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>&) const override {
-    force -= feedthrough_.cwiseProduct(s.v);
     const Eigen::Index ns = diagonal_.size();
     if (ns == 0) return;
     rates = diagonal_.cwiseProduct(x);
@@ -129,7 +127,6 @@ class StateSpaceMemory final : public ForceModel {
 
  private:
   Eigen::VectorXd diagonal_, lower_, upper_, input_, output_;
-  Eigen::VectorXd feedthrough_;  ///< D of the fit (dissipativity)
   std::vector<int> column_, row_;
 };
 
@@ -370,14 +367,14 @@ System::System(const ModelConfig& config)
         StateSpaceOptions fit_options;
         fit_options.tolerance = config.hydro.state_space_tolerance;
         state_space_ = std::make_unique<StateSpaceRadiation>(fit_state_space(*retardation_, fit_options));
-        notes_.push_back(
-            fmt::format("state-space radiation: {} states, K(t) within {:.2g} % RMS, {}", state_space_->state_count(),
-                        100.0 * state_space_->max_relative_rms_error,
-                        state_space_->dissipative
-                            ? "dissipative"
-                            : fmt::format("NOT dissipative on the check grid (scaled λ_min {:.2g}, beyond "
-                                          "the {:g} the feedthrough may lift)",
-                                          state_space_->min_scaled_dissipation, StateSpaceRadiation::kMaxFeedthrough)));
+        notes_.push_back(fmt::format(
+            "state-space radiation: {} states, K(t) within {:.2g} % RMS, {}", state_space_->state_count(),
+            100.0 * state_space_->max_relative_rms_error,
+            state_space_->dissipative
+                ? fmt::format("dissipative (residues corrected by ≤ {:.2g} % of K; scaled λ_min was {:.2g})",
+                              100.0 * state_space_->passivity_change, state_space_->raw_scaled_dissipation)
+                : fmt::format("NOT dissipative: the residue correction left scaled λ_min {:.2g}",
+                              state_space_->scaled_dissipation)));
         models_.push_back(std::make_unique<StateSpaceMemory>(*state_space_));
       }
       break;

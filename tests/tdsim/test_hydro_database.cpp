@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -106,6 +107,27 @@ TEST(HydroDatabase, InterpolatesInFrequencyAndHeading) {
   EXPECT_NEAR(x(0).real(), 0.5 * ((2 * 1.0 + 3.0) / 3 + (2 * 5.0 + 7.0) / 3) * kRho * kG * 4.0, 1e-6);
   EXPECT_NEAR(x(1).imag(), 0.5 * ((2 * 2.0 + 4.0) / 3 + (2 * 6.0 + 8.0) / 3) * kRho * kG * 8.0, 1e-6);
   EXPECT_THROW(db.excitation_at(w0, 120.0), meshes::InputError);  // [0, 90] does not wrap
+}
+
+TEST(HydroDatabase, DampingTailStaysPositiveSemidefinite) {
+  // Two coupled modes whose diagonals fall as ω^−3.1 between the last two frequencies while their
+  // coupling falls as ω^−1 (a per-entry power law would give it the floor exponent 2): beyond ω_max
+  // the coupling would outgrow the diagonals, √(B11 B22) < |B12|, an indefinite B. The tail keeps
+  // each diagonal's own slope and gives the coupling the mean of the two.
+  tdsim::HydroDatabase db;
+  db.modes = {{"surge", false}, {"pitch", true}};
+  db.omega = Eigen::Vector2d(0.8, 1.0);
+  Eigen::Matrix2d inner, outer;
+  inner << 2.0, 1.2, 1.2, 2.0;
+  outer << 1.0, 0.95, 0.95, 1.0;  // positive definite: eigenvalues 0.05 and 1.95
+  db.damping = {inner, outer};
+  const double p = std::log(2.0) / std::log(1.25);
+  for (double w : {1.0, 1.5, 3.0, 10.0, 100.0}) {
+    const Eigen::MatrixXd b = db.damping_at(w);
+    EXPECT_NEAR(b(0, 0), std::pow(1.0 / w, p), 1e-12) << w;
+    EXPECT_NEAR(b(0, 1), 0.95 * std::pow(1.0 / w, p), 1e-12) << w;
+    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(b).eigenvalues()(0), 0.0) << w;
+  }
 }
 
 TEST(HydroDatabase, HeadingsSpanning360DegreesArePeriodic) {

@@ -220,8 +220,10 @@ TEST_F(Multibody, TimeSeriesEqualTheGeneralizedOnes) {
       difference += std::pow(a.rows[i][k] - b.rows[i][k], 2);
       reference += std::pow(a.rows[i][k], 2);
     }
-    // Issue #5 asks for 0.5 % RMS; both routes carry the same data to the files' 7 digits (measured ~6e-7).
-    EXPECT_LT(std::sqrt(difference / reference), 1e-4) << name;
+    // Issue #5 asks for 0.5 % RMS. Both routes carry the same data to the files' 7 digits, but each
+    // fits and corrects its own state space (a 7-digit difference can tip a tolerance halving):
+    // measured 3.3e-4 at most.
+    EXPECT_LT(std::sqrt(difference / reference), 1e-3) << name;
   }
 }
 

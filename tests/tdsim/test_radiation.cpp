@@ -62,7 +62,7 @@ TEST(Retardation, ClosedFormTransformPair) {
 TEST(StateSpace, ClosedFormKernelIsOrderTwo) {
   // K = (b/2)(1 − t) e^{−t} is the impulse response of (b/2) s/(s+1)²: a double pole at −1.
   const auto k = tdsim::retardation_functions(analytic_database(), {0.05, 30.0});
-  const auto ss = tdsim::fit_state_space(k, {0.01, 12});
+  const auto ss = tdsim::fit_state_space(k, {});
   EXPECT_LE(ss.max_relative_rms_error, 0.01);
   EXPECT_LE(ss.entry_order[0], 3);
   EXPECT_TRUE(ss.dissipative);
@@ -122,11 +122,10 @@ TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
   EXPECT_EQ(ss.entry_order[2], 0);   // surge-heave: absent from Spar.1
   const Eigen::VectorXcd poles = ss.A.eigenvalues();
   EXPECT_LT(poles.real().maxCoeff(), 0.0);
-  EXPECT_TRUE(ss.dissipative) << ss.min_scaled_dissipation;
+  EXPECT_TRUE(ss.dissipative) << ss.scaled_dissipation;
   EXPECT_LE(ss.max_relative_transfer_error, 0.02);
-  // Dissipative off the fit's own check grid too: sym Re H(iω), the feedthrough D included, has no
-  // negative eigenvalue (scaled by each DOF's peak) on a fine linear grid, and D is a small part of
-  // each DOF's peak damping from WAMIT's B.
+  // Dissipative off the fit's own grid too: sym Re H(iω) has no negative eigenvalue (scaled by each
+  // DOF's peak of WAMIT's B) on a fine linear grid.
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(6);
   for (const auto& b : db.damping) peak = peak.cwiseMax(b.diagonal());
   const Eigen::VectorXd scale = peak.unaryExpr([](double p) { return p > 0.0 ? 1.0 / std::sqrt(p) : 0.0; });
@@ -137,9 +136,14 @@ TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
     lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues()(0));
   }
   EXPECT_GE(lowest, -1e-6);
-  for (int i = 0; i < 6; ++i) EXPECT_LE(ss.feedthrough(i), 2.0 * tdsim::StateSpaceRadiation::kMaxFeedthrough * peak(i));
+  // The fit as chosen was indefinite (WAMIT's sway–roll and surge–pitch B are nearly singular at low
+  // ω), and the residue correction that made it dissipative moved K by less than the tolerance.
+  EXPECT_LT(ss.raw_scaled_dissipation, 0.0);
+  EXPECT_LE(ss.passivity_change, ss.tolerance);
   RecordProperty("lowest_scaled_dissipation_fine_grid", fmt::format("{:.3g}", lowest));
   RecordProperty("tolerance_used", fmt::format("{}", ss.tolerance));
+  RecordProperty("scaled_dissipation_before_correction", fmt::format("{:.3g}", ss.raw_scaled_dissipation));
+  RecordProperty("passivity_change", fmt::format("{:.3g}", ss.passivity_change));
   RecordProperty("states", ss.state_count());
   RecordProperty("max_relative_rms_error", fmt::format("{:.4f}", ss.max_relative_rms_error));
 }
@@ -161,7 +165,7 @@ MemoryForces memory_forces(const tdsim::RetardationFunctions& k, const tdsim::St
     const double t = k.dt * m;
     convolution.push(velocity(t));
     out.convolution.push_back(convolution.force(velocity(t)));
-    out.state_space.push_back(ss.force(x, velocity(t)));
+    out.state_space.push_back(ss.force(x));
     for (int s = 0; s < substeps; ++s) {
       const double t0 = t + h * s;
       const Eigen::VectorXd k1 = ss.derivative(x, velocity(t0)),

@@ -56,8 +56,9 @@ struct HydroDatabase {
   /// first frequency, zero above the last. A heading outside a span under 360° is an InputError.
   Eigen::VectorXcd excitation_at(double omega, double heading_deg) const;
 
-  /// Per entry, p of the tail B(ω) = B(ω_max) (ω_max/ω)^p beyond ω_max: the log-log slope between
-  /// ω_max and the frequency nearest 0.8 ω_max, clamped to [2, 8]; 3 when the two differ in sign.
+  /// Per entry, p of the tail B(ω) = B(ω_max) (ω_max/ω)^p beyond ω_max: on the diagonal the log-log
+  /// slope between ω_max and the frequency nearest 0.8 ω_max, clamped to [2, 8] (3 when the two
+  /// differ in sign); off it the mean of the two diagonals' (so the tail stays positive semidefinite).
   Eigen::MatrixXd damping_tail_exponents() const;
 };
 

@@ -71,37 +71,36 @@ class ConvolutionRadiation {
 };
 
 /// State-space approximation, per matrix entry (i,j): ẋ = A x + B q̇_j, μ_ij = C x, assembled into one
-/// block system ẋ_r = A_r x_r + B_r q̇, F_rad,memory = −C_r x_r − D q̇ with D a small diagonal
-/// damping that makes the fit dissipative (passivity by perturbing the feedthrough).
+/// block system ẋ_r = A_r x_r + B_r q̇, F_rad,memory = −C_r x_r, with residues corrected so that the
+/// fit is dissipative (sym Re H(iω) ≥ 0 on a grid that follows its poles).
 struct StateSpaceRadiation {
   Eigen::MatrixXd A, B, C;              ///< ns×ns (block diagonal), ns×n, n×ns
   std::vector<int> entry_order;         ///< n*n, row-major (i*n + j), the order of each entry (0 = skipped)
   double max_relative_rms_error = 0.0;  ///< of the fitted K vs K, relative to each entry's max |K|
   /// of the fitted H(iω) vs K's transform, max over the check grid relative to each entry's max |H|
   double max_relative_transfer_error = 0.0;
-  /// D (n, SI damping units): zero, or −λ times each DOF's peak B_fit,ii when the fit's smallest
-  /// scaled eigenvalue λ is negative, at most kMaxFeedthrough of it.
-  Eigen::VectorXd feedthrough;
-  static constexpr double kMaxFeedthrough = 1e-3;
   bool dissipative = false;
   /// the tolerance the orders were chosen to: the stated one, halved (up to 4 times) until the
-  /// fit's indefiniteness is within kMaxFeedthrough
+  /// passivity correction succeeds
   double tolerance = 0.0;
-  /// min over the check grid of the smallest eigenvalue of S Re H(iω) S, S = diag(1/√max_ω Re H_ii),
-  /// before the feedthrough (after it, it is ≥ 0 when dissipative)
-  double min_scaled_dissipation = 0.0;
+  /// min over the passivity grid of the smallest eigenvalue of S Re H(iω) S (symmetrised),
+  /// S = diag(1/√max_ω Re H_ii): of the fit as chosen, and after the residue correction
+  double raw_scaled_dissipation = 0.0, scaled_dissipation = 0.0;
+  /// the correction's largest change of an entry's K, RMS relative to its max |K| (included in
+  /// max_relative_rms_error)
+  double passivity_change = 0.0;
   struct Block {
     int row, col, offset, order;  ///< entry (row, col); its states offset .. offset + order − 1
   };
   std::vector<Block> blocks;
 
   int state_count() const { return static_cast<int>(A.rows()); }
-  /// H(iω) = C (iωI − A)^{-1} B + D ≈ B(ω) + iω (A(ω) − A∞).
+  /// H(iω) = C (iωI − A)^{-1} B ≈ B(ω) + iω (A(ω) − A∞).
   Eigen::MatrixXcd transfer(double omega) const;
   /// ẋ_r = A_r x_r + B_r q̇, block by block (cost O(Σ order²), not O(ns²)).
   Eigen::VectorXd derivative(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const;
-  /// The memory force −C_r x_r − D q̇.
-  Eigen::VectorXd force(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const;
+  /// The memory force −C_r x_r.
+  Eigen::VectorXd force(const Eigen::VectorXd& x) const;
 };
 
 struct StateSpaceOptions {
@@ -112,7 +111,9 @@ struct StateSpaceOptions {
 /// Per entry: the eigensystem realisation (Kung) of the Hankel matrix of K samples gives the poles
 /// of each order; the residues are then fitted to every sample by least squares; the lowest stable
 /// order whose K (RMS) and H(iω) (max over ω = 0 and 400 frequencies from π/T to π/dt) are both
-/// within the tolerance is kept (else the most accurate). Entries whose K vanishes are skipped.
+/// within the tolerance is kept (else the most accurate). Entries whose K vanishes are skipped. The
+/// residues are then corrected, poles kept, until the fit is dissipative (residue perturbation); if
+/// that fails the tolerance is halved and the whole repeated, up to 4 times.
 StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSpaceOptions& options);
 
 }  // namespace tdsim
