@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bemgen on 2 cores: one process with 2 OpenMP threads vs 2 MPI ranks with 1 thread each (wall time
 # of the whole command), and whether both write the same files. Case: examples/hemisphere
-# (944 panels, quarter mesh solved, 10 frequencies + both limits). Usage: scripts/bench_bemgen_mpi.sh [runs]
+# (944 panels, quarter mesh solved, 10 frequencies + both limits, without the lid as in the README
+# numbers). Usage: scripts/bench_bemgen_mpi.sh [runs]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh >/dev/null
@@ -17,8 +18,9 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 printf '%-26s %s\n' layout "wall seconds per run"
 one=() two=()
 for ((k = 0; k < runs; ++k)); do
-  one+=("$(seconds env OMP_NUM_THREADS=2 build/bin/bemgen examples/hemisphere/bemgen.yaml --quiet --set "output=$work/one")")
-  two+=("$(seconds env OMP_NUM_THREADS=1 mpirun -n 2 build/bin/bemgen examples/hemisphere/bemgen.yaml --quiet \
+  one+=("$(seconds env OMP_NUM_THREADS=2 build/bin/bemgen examples/hemisphere/bemgen.yaml --quiet --set irregular_frequencies=none \
+    --set "output=$work/one")")
+  two+=("$(seconds env OMP_NUM_THREADS=1 mpirun -n 2 build/bin/bemgen examples/hemisphere/bemgen.yaml --quiet --set irregular_frequencies=none \
     --set "output=$work/two")")
 done
 printf '%-26s %s\n' "1 rank x 2 threads" "$(printf '%.2f ' "${one[@]}")"

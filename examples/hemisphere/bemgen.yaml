@@ -6,6 +6,6 @@ modes: rigid
 frequencies: {omega: {start: 0.5, stop: 5.0, step: 0.5}}
 include_limits: true
 headings_deg: [0]
-irregular_frequencies: none
+irregular_frequencies: lid          # heave damping 21 % low without it at ω = 5 (Ka = 2.55, near the first irregular frequency)
 reference_length: 1.0
 output: ../../out/hemisphere/hemisphere

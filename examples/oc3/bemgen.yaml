@@ -8,6 +8,6 @@ modes: rigid
 frequencies: {omega: {start: 0.1, stop: 3.0, step: 0.1}}
 include_limits: true                # ω = ∞ only: ω = 0 has no limit in finite depth
 headings_deg: [0]
-irregular_frequencies: none
+irregular_frequencies: lid          # without it B spikes at the spar's first irregular frequency, 2.69 rad/s
 reference_length: 1.0
 output: ../../out/oc3/oc3
