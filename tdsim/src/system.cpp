@@ -191,6 +191,25 @@ class PowerTakeOffs final : public ForceModel {
   std::vector<Unit> units_;
 };
 
+struct DragStrip {
+  Eigen::Vector3d centre, axis;
+  double coefficient;  ///< ½ ρ C_d D L, kg/m
+};
+
+/// The members' strips below the MWL (by their centre; the others are dry), in order.
+std::vector<DragStrip> wet_drag_strips(const std::vector<DragMember>& members, double density) {
+  std::vector<DragStrip> strips;
+  for (const auto& m : members) {
+    const Eigen::Vector3d axis = m.bottom - m.top;
+    for (int k = 0; k < m.strips; ++k) {
+      const Eigen::Vector3d centre = m.top + (k + 0.5) / m.strips * axis;
+      if (centre.z() > 0.0) continue;
+      strips.push_back({centre, axis.normalized(), 0.5 * density * m.cd * m.diameter * axis.norm() / m.strips});
+    }
+  }
+  return strips;
+}
+
 /// Strip-theory Morison drag on platform members: ½ ρ C_d D L |u_n| u_n with u_n the part of the
 /// relative velocity (undisturbed wave minus member) normal to the member's current axis. The wave
 /// velocity is taken at the strip's rest position (as HydroDyn does); strips above the MWL are dry.
@@ -198,15 +217,7 @@ class MorisonDrag final : public ForceModel {
  public:
   MorisonDrag(const Structure& structure, const WaveField& waves, const std::vector<DragMember>& members,
               double density)
-      : reference_(structure.substructure().reference_point) {
-    for (const auto& m : members) {
-      const Eigen::Vector3d axis = m.bottom - m.top;
-      for (int k = 0; k < m.strips; ++k) {
-        const Eigen::Vector3d centre = m.top + (k + 0.5) / m.strips * axis;
-        if (centre.z() > 0.0) continue;
-        strips_.push_back({centre, axis.normalized(), 0.5 * density * m.cd * m.diameter * axis.norm() / m.strips});
-      }
-    }
+      : reference_(structure.substructure().reference_point), strips_(wet_drag_strips(members, density)) {
     if (!waves.still() && !strips_.empty()) {
       wave_velocity_ =
           waves.sample(3 * static_cast<int>(strips_.size()), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
@@ -247,12 +258,8 @@ class MorisonDrag final : public ForceModel {
   }
 
  private:
-  struct Strip {
-    Eigen::Vector3d centre, axis;
-    double coefficient;  ///< ½ ρ C_d D L, kg/m
-  };
   Eigen::Vector3d reference_;
-  std::vector<Strip> strips_;
+  std::vector<DragStrip> strips_;
   WaveField::Responses wave_velocity_;
 };
 
@@ -290,13 +297,24 @@ void decouple(Eigen::MatrixXd& m) {
   m.bottomLeftCorner(m.rows() - 6, 6).setZero();
 }
 
+/// The wave samplings the System makes, in its order: the elevation at the origin, the exciting force
+/// on every DOF, the undisturbed velocity (3 components) at every wet drag strip.
+std::vector<int> wave_samplings(const ModelConfig& c, int dofs) {
+  const auto strips = wet_drag_strips(c.hydro.drag_members, c.substructure.water.density).size();
+  return {1, dofs, 3 * static_cast<int>(strips)};
+}
+
 }  // namespace
 
-System::System(const ModelConfig& config)
-    : config_(config),
-      structure_(config.substructure, config.attachments),
-      database_(read_wamit(config.hydro.database, config.substructure.water)) {
+System::System(const ModelConfig& config) : config_(config), structure_(config.substructure, config.attachments) {
   const int n = structure_.dof_count();
+  // The waves first: a run whose wave samples would not fit is refused before the database is read,
+  // the radiation fitted or anything sampled.
+  const auto& sim = config.simulation;
+  waves_ = std::make_unique<WaveField>(config.waves, sim.duration, sim.ramp, config.substructure.water.depth,
+                                       config.substructure.water.gravity);
+  waves_->require_memory(wave_samplings(config, n));
+  database_ = read_wamit(config.hydro.database, config.substructure.water);
   dof_names_ = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
   if (config.hydro.approach == Hydro::Approach::Multibody) {
@@ -339,9 +357,6 @@ System::System(const ModelConfig& config)
     if (database_.added_mass_zero) decouple(*database_.added_mass_zero);
     decouple(database_.hydrostatic_stiffness);
   }
-  const auto& sim = config.simulation;
-  waves_ = std::make_unique<WaveField>(config.waves, sim.duration, sim.ramp, config.substructure.water.depth,
-                                       config.substructure.water.gravity);
   elevation_ = waves_->sample(
       1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
 

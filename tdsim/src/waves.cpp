@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <sstream>
 
@@ -240,36 +241,64 @@ double WaveField::Responses::at(double t, int response) const {
   return v;
 }
 
-WaveField::Responses WaveField::sample(
-    int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
+WaveField::SamplingGrid WaveField::sampling_grid() const {
   const double period = 2.0 * pi / delta_omega_;
   long n = std::max(static_cast<long>(std::ceil(period / sample_step_)), static_cast<long>(2 * amplitudes_.size() + 2));
   n = fft_size(n + n % 2);
   while (n % 2) n = fft_size(n + 1);
+  SamplingGrid grid;
+  grid.period_samples = n;
+  grid.step = period / static_cast<double>(n);
+  // The run's window (with a margin for the last steps' stages), or the whole period when that is shorter.
+  const long window = static_cast<long>(std::ceil(1.05 * duration_ / grid.step)) + 8;
+  grid.first = window < n ? -4 : 0;
+  grid.rows = window < n ? window : n;
+  return grid;
+}
+
+WaveField::SamplingMemory WaveField::sampling_memory(const std::vector<int>& counts) const {
+  const SamplingGrid grid = sampling_grid();
+  const auto bins = static_cast<double>(
+      std::count_if(amplitudes_.begin(), amplitudes_.end(), [](const auto& a) { return a != 0.0; }));
+  const auto series = static_cast<double>(grid.period_samples) * sizeof(double);
+  const auto spectrum = static_cast<double>(grid.period_samples / 2 + 1) * sizeof(fftw_complex);
+  SamplingMemory memory;
+  memory.kept = memory.peak = static_cast<double>(sampled_bytes_);
+  for (const int count : counts) {
+    const double kept = static_cast<double>(grid.rows) * count * sizeof(double);
+    const double working = count > 0 ? series + spectrum + bins * count * sizeof(std::complex<double>) : 0.0;
+    memory.peak = std::max(memory.peak, memory.kept + kept + working);
+    memory.kept += kept;
+  }
+  return memory;
+}
+
+void WaveField::require_memory(const std::vector<int>& counts) const {
+  const double limit = memory_limit_mb_ * megabyte;
+  const SamplingMemory memory = sampling_memory(counts);
+  if (still() || memory.peak <= limit) return;
+  const SamplingGrid grid = sampling_grid();
+  const double held = static_cast<double>(sampled_bytes_) / megabyte;
+  throw meshes::InputError(fmt::format(
+      "waves: sampling {} wave response(s) every {:.3g} s over {:.6g} s needs {:.0f} MB{}, above "
+      "waves.memory_limit_mb = {:g}; shorten simulation.duration, lower waves.omega_max (the highest frequency "
+      "sampled is {:.3g} rad/s), use fewer drag strips, or raise waves.memory_limit_mb",
+      std::accumulate(counts.begin(), counts.end(), 0), grid.step, static_cast<double>(grid.rows) * grid.step,
+      memory.peak / megabyte, held > 0.0 ? fmt::format(" with the {:.0f} MB already sampled", held) : "",
+      memory_limit_mb_, highest_));
+}
+
+WaveField::Responses WaveField::sample(
+    int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const {
+  require_memory({count});
+  const SamplingGrid grid = sampling_grid();
+  const long n = grid.period_samples, rows = grid.rows;
   Responses out;
   out.count = count;
-  out.step = period / static_cast<double>(n);
+  out.step = grid.step;
   out.ramp = ramp_;
   out.period_samples = n;
-  // The run's window (with a margin for the last steps' stages), or the whole period when that is shorter.
-  const long window = static_cast<long>(std::ceil(1.05 * duration_ / out.step)) + 8;
-  out.first = window < n ? -4 : 0;
-  const long rows = window < n ? window : n;
-
-  std::size_t bins = 0;
-  for (const auto& a : amplitudes_) bins += a != 0.0 ? 1 : 0;
-  const double stored = static_cast<double>(rows) * count * sizeof(double);
-  const double working = static_cast<double>(n) * sizeof(double) + static_cast<double>(n / 2 + 1) * 16.0 +
-                         static_cast<double>(bins) * count * 16.0;
-  const double needed = static_cast<double>(sampled_bytes_) + stored + working;
-  if (count > 0 && !still() && needed > memory_limit_mb_ * megabyte) {
-    throw meshes::InputError(fmt::format(
-        "waves: sampling {} wave response(s) every {:.3g} s over {:.6g} s needs {:.0f} MB with the {:.0f} MB already "
-        "sampled, above waves.memory_limit_mb = {:g}; shorten simulation.duration, lower waves.omega_max (the highest "
-        "frequency sampled is {:.3g} rad/s), use fewer drag strips, or raise waves.memory_limit_mb",
-        count, out.step, static_cast<double>(rows) * out.step, needed / megabyte,
-        static_cast<double>(sampled_bytes_) / megabyte, memory_limit_mb_, highest_));
-  }
+  out.first = grid.first;
   out.values.assign(static_cast<std::size_t>(rows * count), 0.0);
   sampled_bytes_ += out.values.size() * sizeof(double);
   if (still() || count == 0) return out;

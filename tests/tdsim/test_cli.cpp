@@ -91,6 +91,8 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   };
   expect("run " + oc3_arguments(dir, "--set simulation.dt=0"), "expected a positive number");
   expect("run " + oc3_arguments(dir, "--set hydro.colour=red"), "unknown key 'colour'");
+  // Refused before the database is read (so also when ../shared is absent): 67 responses of 600 s.
+  expect("run " + oc3_arguments(dir, "--set waves.memory_limit_mb=1"), "above waves.memory_limit_mb = 1;");
   if (test::shared_data().empty()) return;  // the rest needs the database
   expect("run " + oc3_arguments(dir, "--set pto=[{dof:\\ wec_ry,\\ damping:\\ 1.0}]"), "unknown DOF 'wec_ry'");
   expect("run " + oc3_arguments(dir, "--set \"hydro.additional_damping={surge: 1.0, surge-surge: 2.0}\""),

@@ -136,6 +136,46 @@ TEST(System, BadInputIsOneClearError) {
   expect_error("simulation: {duration: 300, dt: 30.0}\n", "too large for rk4");
 }
 
+// The wave samplings' memory is checked before anything expensive: a model over waves.memory_limit_mb
+// is refused even though its database does not exist (so it was neither read nor its radiation fitted,
+// nor any response sampled). JONSWAP Tp 10 s over 600 s: 128 samples per period of ω_max = 5 ω_p = π
+// rad/s (waves.hpp) are 38,400 samples, 0.29 MB per response; the elevation, 6 DOFs and 3 × 40 wet
+// strips (a member from z = 5 to −20 m in 50 strips of 0.5 m: the 10 above the MWL are dry) are 127
+// responses, 37 MB, above 16 MB; the same model within 64 MB holds what the estimate said.
+TEST(System, WaveMemoryIsRefusedBeforeTheDatabaseIsRead) {
+  const auto dir = test::scratch_dir("tdsim-wave-memory");
+  write_cylinder(dir);
+  test::write_synthetic_database(dir / "cyl", cylinder_hydro(0.0));
+  const auto model = [&](const std::string& database, const std::string& radiation, double limit_mb) {
+    std::ofstream(dir / "model.yaml") << fmt::format(
+        "name: wave-memory\nsubstructure: substructure.yaml\nhydro: {{database: {}, radiation: {}, constant_omega: "
+        "1.0, displaced_volume: {}, cob: [0, 0, -10], drag_members: [{{top: [0, 0, 5], bottom: [0, 0, -20], "
+        "diameter: 10, cd: 0.6, strips: 50}}]}}\nwaves: {{type: jonswap, hs: 2.0, tp: 10.0, memory_limit_mb: {}}}\n"
+        "simulation: {{duration: 600, dt: 0.05}}\noutput: {{file: out/wave-memory.out}}\n",
+        database, radiation, volume, limit_mb);
+    return tdsim::load_model_config(dir / "model.yaml");
+  };
+  try {
+    const tdsim::System system(model("absent", "state-space", 16.0));
+    ADD_FAILURE() << "a model above its wave memory limit was accepted";
+  } catch (const meshes::Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("sampling 127 wave response(s)"), std::string::npos) << message;
+    EXPECT_NE(message.find("above waves.memory_limit_mb = 16;"), std::string::npos) << message;
+    EXPECT_NE(message.find("use fewer drag strips"), std::string::npos) << message;
+  }
+  const auto config = model("cyl", "constant", 64.0);
+  const tdsim::System system(config);
+  const double omega_max = 5.0 * 2.0 * pi / 10.0, per_response = 600.0 / (2.0 * pi / omega_max / 128.0) * 8.0;
+  const auto sampled = static_cast<double>(system.waves().sampled_bytes());
+  EXPECT_NEAR(sampled, 127 * per_response, 0.01 * 127 * per_response);
+  // The up-front estimate of those samplings is exactly what the System sampled.
+  const auto& water = config.substructure.water;
+  const tdsim::WaveField fresh(config.waves, 600.0, config.simulation.ramp, water.depth, water.gravity);
+  EXPECT_EQ(fresh.sampling_memory({1, 6, 3 * 40}).kept, sampled);
+  EXPECT_LE(fresh.sampling_memory({1, 6, 3 * 40}).peak, 64.0 * 1024.0 * 1024.0);
+}
+
 // OC3 spar on the real WAMIT database: the steady state in regular waves equals the frequency-domain
 // response of the same linear model (issue #5). Mooring, additional damping and stiffness: Jonkman
 // (2010), NREL/TP-500-47535, and the HydroDyn deck in ../shared/data/oc3.

@@ -7,8 +7,9 @@
 // FFT and interpolated (cubic) in time. The start ramp multiplies every response. A given record is
 // zero-padded to at least twice its span before its transform, so a response's delayed or non-causal
 // part runs into zeros rather than wrapping round to the record's other end; only the run's window of
-// such a grid is kept. What the samples will hold is estimated before allocating and refused above
-// waves.memory_limit_mb. Units: m, s, rad/s; memory in bytes (MB = 2^20 bytes in messages).
+// such a grid is kept. What the samples will hold is estimated (sampling_memory, the one estimate) and
+// refused above waves.memory_limit_mb before anything is allocated.
+// Units: m, s, rad/s; memory in bytes (MB = 2^20 bytes in messages).
 #pragma once
 
 #include <Eigen/Core>
@@ -69,15 +70,33 @@ class WaveField {
     };
     Stencil stencil(double t) const;
   };
-  /// Samples `count` responses at once; `transfer(omega, out)` fills H_r(ω) for r < count. An
-  /// InputError (saying what to change) when this sampling would take the field above its memory limit.
+  /// Samples `count` responses at once; `transfer(omega, out)` fills H_r(ω) for r < count. Checks
+  /// require_memory({count}) first (a safeguard: the System checks all its samplings up front).
   Responses sample(int count, const std::function<void(double, Eigen::Ref<Eigen::VectorXcd>)>& transfer) const;
+
+  /// What samplings of `counts` responses, one after the other on top of what is sampled already,
+  /// hold: the samples kept in the end, and the peak while one of them also has its transform's
+  /// buffers (the FFT's series and spectrum, the coefficients of every used bin). Bytes.
+  struct SamplingMemory {
+    double kept = 0.0, peak = 0.0;
+  };
+  SamplingMemory sampling_memory(const std::vector<int>& counts) const;
+  /// An InputError saying what to change when sampling_memory(counts).peak is above
+  /// waves.memory_limit_mb; nothing for still water (nothing is sampled).
+  void require_memory(const std::vector<int>& counts) const;
 
   /// Undisturbed horizontal and vertical particle velocity per unit amplitude at (x, y, z ≤ 0).
   Eigen::Vector3cd velocity_transfer(double omega, const Eigen::Vector3d& point) const;
   std::complex<double> elevation_transfer(double omega, double x, double y) const;
 
  private:
+  /// The time grid every sampling uses: its samples per period, step (s) and the stored window.
+  struct SamplingGrid {
+    long period_samples = 0, first = 0, rows = 0;
+    double step = 0.0;
+  };
+  SamplingGrid sampling_grid() const;
+
   double depth_, gravity_, heading_, ramp_, duration_;
   double delta_omega_ = 0.0, sample_step_ = 0.0, highest_ = 0.0;
   double memory_limit_mb_;
