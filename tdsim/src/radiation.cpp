@@ -434,8 +434,8 @@ namespace {
 /// B_fit,ii) — that lifts each negative eigenvalue of S B_fit(ω) S, B_fit = sym Re H(iω), on the grid
 /// to a small positive margin. Δc_e = N_e Δy_e keeps B_fit(0) = 0. The eigenvalues are linearised
 /// (∂λ = vᵀ S ΔB S v) at the deepest point of every negative band, the quadratic programme is solved
-/// by Hildreth's dual coordinate ascent, and the whole is repeated until no eigenvalue on the grid,
-/// nor between its points, is negative.
+/// exactly in its dual (Lawson–Hanson active set), and the whole is repeated until no eigenvalue on
+/// the grid, nor between its points, is negative.
 class PassivityEnforcement {
  public:
   PassivityEnforcement(std::vector<EntryFit>& fits, const std::vector<std::pair<Eigen::Index, Eigen::Index>>& entries,
@@ -764,7 +764,7 @@ StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSp
 
     ss.entry_order.assign(std::size_t(n * n), 0);
     int states = 0;
-    bool within = true;  // each entry's error after the correction, against the stated tolerance
+    bool within = true;  // each entry's error after the correction, against this attempt's tolerance
     for (std::size_t e = 0; e < entries.size(); ++e) {
       measure_errors(fits[e], passivity.basis(e), *data[e], grid);
       within = within && fits[e].error() <= std::max(attempt.tolerance, raw_errors[e]);
