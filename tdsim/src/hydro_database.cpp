@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -341,6 +342,24 @@ Eigen::MatrixXd HydroDatabase::damping_tail_exponents() const {
     for (Eigen::Index j = 0; j < p.cols(); ++j) p(i, j) = 0.5 * (p(i, i) + p(j, j));
   }
   return p;
+}
+
+HydroDatabase::DampingDefiniteness HydroDatabase::damping_definiteness() const {
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(mode_count());
+  for (const auto& b : damping) peak = peak.cwiseMax(b.diagonal());
+  const double largest = peak.size() > 0 ? peak.maxCoeff() : 0.0;
+  const Eigen::VectorXd scale = peak.unaryExpr([&](double p) { return p > 1e-9 * largest ? 1.0 / std::sqrt(p) : 0.0; });
+  DampingDefiniteness worst;
+  for (std::size_t k = 0; k < damping.size(); ++k) {
+    const Eigen::MatrixXd scaled =
+        scale.asDiagonal() * (0.5 * (damping[k] + damping[k].transpose())) * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scaled);
+    if (eigen.eigenvalues()(0) < worst.lowest) {
+      worst = {eigen.eigenvalues()(0), omega(Eigen::Index(k)), 0};
+      eigen.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst.dof);
+    }
+  }
+  return worst;
 }
 
 }  // namespace tdsim

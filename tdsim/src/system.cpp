@@ -17,6 +17,9 @@ namespace tdsim {
 namespace {
 
 constexpr double pi = std::numbers::pi;
+/// Below this scaled λ_min (peak diagonals 1) the database's B is reported indefinite: 7 printed
+/// digits leave ~1e-7, a real WAMIT run ~1e-5.
+constexpr double kIndefiniteDamping = 1e-4;
 
 /// Re Σ a_k X(ω_k, β) e^{iω_k t} on every DOF, sampled once.
 class WaveExcitation final : public ForceModel {
@@ -353,6 +356,13 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
     decouple(database_.added_mass_infinite);
     if (database_.added_mass_zero) decouple(*database_.added_mass_zero);
     decouple(database_.hydrostatic_stiffness);
+  }
+  if (const auto definiteness = database_.damping_definiteness(); definiteness.lowest < -kIndefiniteDamping) {
+    notes_.push_back(fmt::format(
+        "the database's B(ω) is not positive semidefinite: scaled λ_min {:.2g} at ω = {:.3g} rad/s, mostly {} — "
+        "irregular frequencies? (bemgen's irregular_frequencies: lid removes them); the state-space fit is "
+        "corrected to be dissipative, the convolution and constant routes use B as it is",
+        definiteness.lowest, definiteness.omega, dof_names_[std::size_t(definiteness.dof)]));
   }
   elevation_ = waves_->sample(
       1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });

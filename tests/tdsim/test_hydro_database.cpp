@@ -240,6 +240,10 @@ TEST(HydroDatabaseOc3, ReadsTheRealWamitFiles) {
       }
     }
   }
+  // WAMIT's B is positive semidefinite to its printed digits (yaw, B66 ~ 1e-17 of the rest, left out).
+  const auto definiteness = db.damping_definiteness();
+  EXPECT_GT(definiteness.lowest, -1e-4) << "ω = " << definiteness.omega;
+  RecordProperty("damping_scaled_lambda_min", fmt::format("{:.3g}", definiteness.lowest));
 }
 
 TEST(HydroDatabaseOc3, ExtrapolatedInfiniteFrequencyAddedMassMatchesPerZero) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -142,6 +143,26 @@ TEST(System, BadInputIsOneClearError) {
 // rad/s (waves.hpp) are 38,400 samples, 0.29 MB per response; the elevation, 6 DOFs and 3 × 40 wet
 // strips (a member from z = 5 to −20 m in 50 strips of 0.5 m: the 10 above the MWL are dry) are 127
 // responses, 37 MB, above 16 MB; the same model within 64 MB holds what the estimate said.
+TEST(System, IndefiniteDatabaseDampingIsReported) {
+  // Surge–pitch coupling beyond √(B11 B55): sym B has the scaled eigenvalue 1 − 1.5 = −0.5 at every
+  // frequency, which radiation damping cannot have (it is the energy radiated). Heave alone is fine.
+  auto h = cylinder_hydro(2.0e5);
+  const std::string short_run = "simulation: {duration: 10, dt: 0.01}\n";
+  const auto indefinite_note = [](const tdsim::System& s) {
+    return std::ranges::any_of(
+        s.notes(), [](const std::string& n) { return n.find("not positive semidefinite") != std::string::npos; });
+  };
+  EXPECT_FALSE(indefinite_note(tdsim::System(cylinder_model("definite", h, short_run))));
+  h.damping(0, 0) = 1.0e5;
+  h.damping(4, 4) = 1.0e7;
+  h.damping(0, 4) = h.damping(4, 0) = 1.5e6;
+  const tdsim::System system(cylinder_model("indefinite", h, short_run));
+  ASSERT_TRUE(indefinite_note(system));
+  const auto d = system.database().damping_definiteness();
+  EXPECT_NEAR(d.lowest, -0.5, 1e-5);  // the .1 file's 7 digits
+  EXPECT_TRUE(d.dof == 0 || d.dof == 4);
+}
+
 TEST(System, WaveMemoryIsRefusedBeforeTheDatabaseIsRead) {
   const auto dir = test::scratch_dir("tdsim-wave-memory");
   write_cylinder(dir);

@@ -60,6 +60,16 @@ struct HydroDatabase {
   /// slope between ω_max and the frequency nearest 0.8 ω_max, clamped to [2, 8] (3 when the two
   /// differ in sign); off it the mean of the two diagonals' (so the tail stays positive semidefinite).
   Eigen::MatrixXd damping_tail_exponents() const;
+
+  /// The least eigenvalue over the frequencies of S sym B(ω) S, S = diag(1/√max_ω B_ii) (a DOF whose
+  /// peak is below 1e-9 of the largest is left out), the ω where it is, and the DOF that dominates its
+  /// eigenvector: radiation damping is positive semidefinite, so a clearly negative value marks an
+  /// inaccurate database (irregular frequencies, a coarse mesh at short waves).
+  struct DampingDefiniteness {
+    double lowest = 0.0, omega = 0.0;
+    int dof = 0;
+  };
+  DampingDefiniteness damping_definiteness() const;
 };
 
 /// Reads <prefix>.1, .3, .hst (+ <prefix>.yaml, bemgen's sidecar, when present) and redimensionalises
