@@ -7,6 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "tensor_chebyshev.hpp"
+
 namespace bemgen {
 
 namespace {
@@ -160,6 +162,22 @@ std::vector<double> wavenumber_breaks(double k_end, double k0, double k0_half_wi
   return breaks;
 }
 
+// The Gauss nodes and weights of the composite rule on [0, k_end] between `breaks`, each interval
+// cut into equal pieces no longer than piece_length: node(k, weight) for each.
+template <typename Node>
+void for_each_wavenumber_node(const std::vector<double>& breaks, double k_end, double h, double R, double k0,
+                              Node&& node) {
+  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
+    const double a = breaks[b], length = breaks[b + 1] - a;
+    if (!(length > 1e-14 * k_end)) continue;
+    const int pieces = static_cast<int>(std::ceil(length / piece_length(a, h, R, k0)));
+    const double step = length / pieces;
+    for (int s = 0; s < pieces; ++s) {
+      for (std::size_t q = 0; q < kRule.node.size(); ++q) node(a + step * (s + kRule.node[q]), step * kRule.weight[q]);
+    }
+  }
+}
+
 WavenumberRule wavenumber_rule(double K, double h, double k0, double pole_factor, double radius) {
   const bool infinite = std::isinf(K);
   // Every exponential of the table decays at least like e^{−kh} (|z − ζ| ≤ h).
@@ -176,32 +194,23 @@ WavenumberRule wavenumber_rule(double K, double h, double k0, double pole_factor
   const std::vector<double> breaks = wavenumber_breaks(k_end, k0, poles.empty() ? 0.0 : poles[0].half_width, K,
                                                        poles.empty() ? 0.0 : poles[1].half_width, !poles.empty());
   WavenumberRule rule;
-  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-    const double a = breaks[b], length = breaks[b + 1] - a;
-    if (!(length > 1e-14 * k_end)) continue;
-    const int pieces = static_cast<int>(std::ceil(length / piece_length(a, h, radius, k0)));
-    const double step = length / pieces;
-    for (int s = 0; s < pieces; ++s) {
-      for (std::size_t q = 0; q < kRule.node.size(); ++q) {
-        const double k = a + step * (s + kRule.node[q]), weight = step * kRule.weight[q];
-        const double decay = std::exp(-2.0 * k * h);
-        double surface = 0.0, image = 0.0;
-        if (infinite) {
-          surface = decay / (1.0 + decay);
-          image = -1.0 / (1.0 + decay);
-        } else {
-          image = (k + K) / (k - K - (k + K) * decay);
-          surface = image * (k + K) * decay / (k - K);
-        }
-        for (const Pole& p : poles) {
-          if (std::abs(k - p.at) >= p.half_width) continue;
-          surface -= p.surface_residue / (k - p.at);
-          image -= p.image_residue / (k - p.at);
-        }
-        rule.add(k, weight * surface, weight * image);
-      }
+  for_each_wavenumber_node(breaks, k_end, h, radius, k0, [&](double k, double weight) {
+    const double decay = std::exp(-2.0 * k * h);
+    double surface = 0.0, image = 0.0;
+    if (infinite) {
+      surface = decay / (1.0 + decay);
+      image = -1.0 / (1.0 + decay);
+    } else {
+      image = (k + K) / (k - K - (k + K) * decay);
+      surface = image * (k + K) * decay / (k - K);
     }
-  }
+    for (const Pole& p : poles) {
+      if (std::abs(k - p.at) >= p.half_width) continue;
+      surface -= p.surface_residue / (k - p.at);
+      image -= p.image_residue / (k - p.at);
+    }
+    rule.add(k, weight * surface, weight * image);
+  });
   for (const Pole& p : poles) {
     for (std::size_t q = 0; q < kRule.node.size(); ++q) {
       const double t = p.half_width * kRule.node[q], weight = p.half_width * kRule.weight[q] / t;
@@ -237,66 +246,7 @@ struct Axis {
 };
 
 using TableValues = std::array<double, 3>;
-// A tensor Chebyshev interpolant of three functions on one patch, as monomials [m·kTableNodes + n]
-// u^m w^n in the local coordinates (u, w): an evaluation is a plain double sum.
-using Patch = std::array<TableValues, kTableNodes * kTableNodes>;
-
-Patch fit(const std::array<TableValues, kTableNodes * kTableNodes>& samples) {
-  constexpr int n = kTableNodes;
-  std::array<std::array<double, n>, n> cosine;  // T_i at node a
-  for (int i = 0; i < n; ++i) {
-    for (int a = 0; a < n; ++a) cosine[i][a] = std::cos(kPi * i * (a + 0.5) / n);
-  }
-  Patch chebyshev{};
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const double scale = (i == 0 ? 1.0 : 2.0) * (j == 0 ? 1.0 : 2.0) / (n * n);
-      for (int a = 0; a < n; ++a) {
-        for (int b = 0; b < n; ++b) {
-          const double weight = scale * cosine[i][a] * cosine[j][b];
-          for (int f = 0; f < 3; ++f) chebyshev[i * n + j][f] += weight * samples[a * n + b][f];
-        }
-      }
-    }
-  }
-  // T_j(u) = Σ_m monomial[j][m] u^m.
-  std::array<std::array<double, n>, n> monomial{};
-  monomial[0][0] = 1.0;
-  monomial[1][1] = 1.0;
-  for (int j = 2; j < n; ++j) {
-    for (int m = 0; m < n; ++m) monomial[j][m] = (m > 0 ? 2.0 * monomial[j - 1][m - 1] : 0.0) - monomial[j - 2][m];
-  }
-  Patch p{};
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      for (int m = 0; m <= i; ++m) {
-        for (int l = 0; l <= j; ++l) {
-          const double weight = monomial[i][m] * monomial[j][l];
-          if (weight == 0.0) continue;
-          for (int f = 0; f < 3; ++f) p[m * n + l][f] += weight * chebyshev[i * n + j][f];
-        }
-      }
-    }
-  }
-  return p;
-}
-
-// Σ_m u^m Σ_n w^n a_mn with the powers of w once.
-TableValues evaluate(const Patch& p, double u, double w) {
-  std::array<double, kTableNodes> w_power;
-  w_power[0] = 1.0;
-  for (int n = 1; n < kTableNodes; ++n) w_power[n] = w_power[n - 1] * w;
-  TableValues sum{};
-  for (int m = kTableNodes - 1; m >= 0; --m) {
-    TableValues row{};
-    for (int n = 0; n < kTableNodes; ++n) {
-      const TableValues& a = p[m * kTableNodes + n];
-      for (int f = 0; f < 3; ++f) row[f] += a[f] * w_power[n];
-    }
-    for (int f = 0; f < 3; ++f) sum[f] = sum[f] * u + row[f];
-  }
-  return sum;
-}
+using Patch = TensorPatch<kTableNodes, 3>;
 
 }  // namespace
 
@@ -329,7 +279,7 @@ class FiniteDepthTable {
       }
       // Σₘ over the rule of the R factors times the vertical factors (value, derivative) at each node.
       const auto tabulate = [&](const std::vector<double>& vertical, const std::vector<double>& vertical_derivative) {
-        std::array<TableValues, kTableNodes * kTableNodes> samples{};
+        Patch samples{};
         for (std::size_t m = 0; m < count; ++m) {
           for (int a = 0; a < kTableNodes; ++a) {
             const double j = bessel[m * kTableNodes + a], jr = bessel_radial[m * kTableNodes + a];
@@ -341,7 +291,7 @@ class FiniteDepthTable {
             }
           }
         }
-        return fit(samples);
+        return tensor_chebyshev_fit<kTableNodes>(samples);
       };
       std::vector<double> vertical(count * kTableNodes), vertical_derivative(count * kTableNodes);
       for (int ps = 0; ps < sum_.patches; ++ps) {
@@ -379,8 +329,9 @@ class FiniteDepthTable {
     const auto [pv, u] = radial_.locate(R2);
     const auto [ps, w_sum] = sum_.locate(s);
     const auto [pd, w_difference] = difference_.locate(d2);
-    const TableValues l = evaluate(sum_patches_[pv * sum_.patches + ps], u, w_sum);
-    const TableValues j = evaluate(difference_patches_[pv * difference_.patches + pd], u, w_difference);
+    const TableValues l = tensor_chebyshev_value<kTableNodes>(sum_patches_[pv * sum_.patches + ps], u, w_sum);
+    const TableValues j =
+        tensor_chebyshev_value<kTableNodes>(difference_patches_[pv * difference_.patches + pd], u, w_difference);
     return {l[0] + j[0], l[1] + j[1], l[2], j[2]};
   }
 
@@ -518,40 +469,30 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
   const std::vector<double> breaks =
       wavenumber_breaks(k_end, k0_, poles[0].half_width, K_, poles[1].half_width, pole_count == 2);
   double sum = 0.0, sum_R = 0.0, sum_z = 0.0, sum_zeta = 0.0;
-  for (std::size_t b = 0; b + 1 < breaks.size(); ++b) {
-    const double a = breaks[b], length = breaks[b + 1] - a;
-    if (!(length > 1e-14 * k_end)) continue;
-    const int pieces = static_cast<int>(std::ceil(length / piece_length(a, h_, R, k0_)));
-    const double step = length / pieces;
-    for (int s = 0; s < pieces; ++s) {
-      const double centre = a + (s + 0.5) * step;
-      for (std::size_t q = 0; q < kRule.node.size(); ++q) {
-        const double k = centre + step * (kRule.node[q] - 0.5), weight = step * kRule.weight[q];
-        const double decay = std::exp(-2.0 * k * h_);
-        images.at(k, decay);
-        // The integrand less its slowly decaying deep-water part (for ω = ∞: less −e^{k(z+ζ)}).
-        const double full = infinite_ ? -1.0 / (1.0 + decay) : (k + K_) / (k - K_ - (k + K_) * decay);
-        const double deep = infinite_ ? -1.0 : (k + K_) / (k - K_);
-        const double amplitude = full * images.E - deep * images.surface;
-        const double amplitude_z = full * images.Ez - deep * k * images.surface;
-        const double amplitude_zeta = full * images.Ezeta - deep * k * images.surface;
-        const double j0 = ::j0(k * R), j1 = ::j1(k * R);
-        double v = amplitude * j0, vR = -amplitude * k * j1, vz = amplitude_z * j0, vzeta = amplitude_zeta * j0;
-        for (int p = 0; p < pole_count; ++p) {
-          if (std::abs(k - poles[p].at) >= poles[p].half_width) continue;
-          const double inverse = poles[p].sign / (k - poles[p].at);
-          v -= poles[p].value * inverse;
-          vR -= poles[p].dR * inverse;
-          vz -= poles[p].dz * inverse;
-          vzeta -= poles[p].dzeta * inverse;
-        }
-        sum += weight * v;
-        sum_R += weight * vR;
-        sum_z += weight * vz;
-        sum_zeta += weight * vzeta;
-      }
+  for_each_wavenumber_node(breaks, k_end, h_, R, k0_, [&](double k, double weight) {
+    const double decay = std::exp(-2.0 * k * h_);
+    images.at(k, decay);
+    // The integrand less its slowly decaying deep-water part (for ω = ∞: less −e^{k(z+ζ)}).
+    const double full = infinite_ ? -1.0 / (1.0 + decay) : (k + K_) / (k - K_ - (k + K_) * decay);
+    const double deep = infinite_ ? -1.0 : (k + K_) / (k - K_);
+    const double amplitude = full * images.E - deep * images.surface;
+    const double amplitude_z = full * images.Ez - deep * k * images.surface;
+    const double amplitude_zeta = full * images.Ezeta - deep * k * images.surface;
+    const double j0 = ::j0(k * R), j1 = ::j1(k * R);
+    double v = amplitude * j0, vR = -amplitude * k * j1, vz = amplitude_z * j0, vzeta = amplitude_zeta * j0;
+    for (int p = 0; p < pole_count; ++p) {
+      if (std::abs(k - poles[p].at) >= poles[p].half_width) continue;
+      const double inverse = poles[p].sign / (k - poles[p].at);
+      v -= poles[p].value * inverse;
+      vR -= poles[p].dR * inverse;
+      vz -= poles[p].dz * inverse;
+      vzeta -= poles[p].dzeta * inverse;
     }
-  }
+    sum += weight * v;
+    sum_R += weight * vR;
+    sum_z += weight * vz;
+    sum_zeta += weight * vzeta;
+  });
   FiniteDepthTerm t;
   t.value = value + sum;
   t.gradient.setZero();

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "bemgen/green_function.hpp"
+#include "tensor_chebyshev.hpp"
 
 namespace bemgen {
 
@@ -40,20 +41,9 @@ Values tabulated_functions(double rho, double t) {
   return {w.F + j0 * log_term, w.F1 + j1 * log_term, j0, j1};
 }
 
-// Monomial coefficients of the Chebyshev polynomials: T_j(u) = Σ_m chebyshev_monomials[j][m] u^m.
-std::array<std::array<double, kNodes>, kNodes> chebyshev_monomials() {
-  std::array<std::array<double, kNodes>, kNodes> a{};
-  a[0][0] = 1.0;
-  a[1][1] = 1.0;
-  for (int j = 2; j < kNodes; ++j) {
-    for (int m = 0; m < kNodes; ++m) a[j][m] = (m > 0 ? 2.0 * a[j - 1][m - 1] : 0.0) - a[j - 2][m];
-  }
-  return a;
-}
-
 struct Cell {
   double t_low = 0.0, t_high = 0.0;
-  std::array<Values, kNodes * kNodes> coefficients{};  // [m·kNodes + n]: u^m v^n
+  TensorPatch<kNodes, 4> coefficients{};  // [m·kNodes + n]: u^m v^n
 };
 
 class WaveTable {
@@ -92,19 +82,7 @@ class WaveTable {
     const Cell& c = cells_[k];
     const double u = (2.0 * rho - band.rho_low - band.rho_high) / (band.rho_high - band.rho_low);
     const double v = (2.0 * t - c.t_low - c.t_high) / (c.t_high - c.t_low);
-    // Σ_m u^m Σ_n v^n a_mn with the powers of v once: independent rows, short dependency chains.
-    std::array<double, kNodes> v_power;
-    v_power[0] = 1.0;
-    for (int n = 1; n < kNodes; ++n) v_power[n] = v_power[n - 1] * v;
-    Values sum{};
-    for (int m = kDegree; m >= 0; --m) {
-      Values row{};
-      for (int n = 0; n < kNodes; ++n) {
-        const Values& a = c.coefficients[m * kNodes + n];
-        for (int f = 0; f < 4; ++f) row[f] += a[f] * v_power[n];
-      }
-      for (int f = 0; f < 4; ++f) sum[f] = sum[f] * u + row[f];
-    }
+    const Values sum = tensor_chebyshev_value<kNodes>(c.coefficients, u, v);
     const double log_term = std::log(rho + Y);
     return {sum[0] - sum[2] * log_term, sum[1] - sum[3] * log_term, sum[2], sum[3]};
   }
@@ -119,7 +97,7 @@ class WaveTable {
   static void fit(const Band& band, Cell& cell) {
     std::array<double, kNodes> node;
     for (int a = 0; a < kNodes; ++a) node[a] = std::cos(std::numbers::pi * (a + 0.5) / kNodes);
-    std::array<Values, kNodes * kNodes> samples;
+    TensorPatch<kNodes, 4> samples;
     for (int a = 0; a < kNodes; ++a) {
       for (int b = 0; b < kNodes; ++b) {
         const double rho = 0.5 * (band.rho_low + band.rho_high) + 0.5 * (band.rho_high - band.rho_low) * node[a];
@@ -127,36 +105,7 @@ class WaveTable {
         samples[a * kNodes + b] = tabulated_functions(rho, t);
       }
     }
-    // cosine[i][a] = T_i(node_a)
-    std::array<std::array<double, kNodes>, kNodes> cosine;
-    for (int i = 0; i < kNodes; ++i) {
-      for (int a = 0; a < kNodes; ++a) cosine[i][a] = std::cos(std::numbers::pi * i * (a + 0.5) / kNodes);
-    }
-    std::array<Values, kNodes * kNodes> chebyshev{};
-    for (int i = 0; i < kNodes; ++i) {
-      for (int j = 0; j < kNodes; ++j) {
-        const double scale = (i == 0 ? 1.0 : 2.0) * (j == 0 ? 1.0 : 2.0) / (kNodes * kNodes);
-        for (int a = 0; a < kNodes; ++a) {
-          for (int b = 0; b < kNodes; ++b) {
-            const double weight = scale * cosine[i][a] * cosine[j][b];
-            for (int f = 0; f < 4; ++f) chebyshev[i * kNodes + j][f] += weight * samples[a * kNodes + b][f];
-          }
-        }
-      }
-    }
-    static const auto monomials = chebyshev_monomials();
-    cell.coefficients = {};
-    for (int i = 0; i < kNodes; ++i) {
-      for (int j = 0; j < kNodes; ++j) {
-        for (int m = 0; m <= i; ++m) {
-          for (int n = 0; n <= j; ++n) {
-            const double weight = monomials[i][m] * monomials[j][n];
-            if (weight == 0.0) continue;
-            for (int f = 0; f < 4; ++f) cell.coefficients[m * kNodes + n][f] += weight * chebyshev[i * kNodes + j][f];
-          }
-        }
-      }
-    }
+    cell.coefficients = tensor_chebyshev_fit<kNodes>(samples);
   }
 
   std::vector<Band> bands_;
