@@ -9,11 +9,11 @@
 #include <complex>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "helpers.hpp"
 #include "meshes/substructure.hpp"
 #include "shapefn/kinematics.hpp"
+#include "wamit_files.hpp"
 
 namespace {
 
@@ -127,37 +127,6 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
 }
 
-// A WAMIT .1 or .3 file read back: per period (and heading), the matrix of nondimensional values.
-struct WamitFiles {
-  std::map<double, Eigen::MatrixXd> added_mass, damping;
-  std::map<std::pair<double, double>, Eigen::VectorXcd> excitation;
-};
-
-WamitFiles read_wamit(const std::filesystem::path& prefix, int modes) {
-  WamitFiles f;
-  std::ifstream one(prefix.string() + ".1");
-  for (std::string line; std::getline(one, line);) {
-    std::istringstream in(line);
-    double period, a, b = 0.0;
-    int i, j;
-    in >> period >> i >> j >> a;
-    if (!(in >> b)) b = 0.0;  // PER = −1 and 0 carry Ā only
-    for (auto* m : {&f.added_mass, &f.damping}) m->try_emplace(period, Eigen::MatrixXd::Zero(modes, modes));
-    f.added_mass[period](i - 1, j - 1) = a;
-    f.damping[period](i - 1, j - 1) = b;
-  }
-  std::ifstream three(prefix.string() + ".3");
-  for (std::string line; std::getline(three, line);) {
-    std::istringstream in(line);
-    double period, heading, modulus, phase, re, im;
-    int i;
-    in >> period >> heading >> i >> modulus >> phase >> re >> im;
-    auto& x = f.excitation.try_emplace({period, heading}, Eigen::VectorXcd::Zero(modes)).first->second;
-    x[i - 1] = {re, im};
-  }
-  return f;
-}
-
 template <typename Matrix>
 double largest(const Matrix& m) {
   return m.cwiseAbs().maxCoeff();
@@ -188,7 +157,7 @@ TEST(BemgenCliWindWec, GeneralizedFilesAreTheTransformedMultiBodyFiles) {
     const auto r = run("bemgen", path("case.yaml") + " --quiet");
     ASSERT_EQ(r.status, 0) << r.err;
   }
-  const auto gen = read_wamit(dir / "gen", 7), mb = read_wamit(dir / "mb", 12);
+  const auto gen = test::read_wamit_files(dir / "gen", 7), mb = test::read_wamit_files(dir / "mb", 12);
   const auto s = meshes::load_substructure(dir / "s.yaml");
   const auto joint = shapefn::joint_modes(s);
   Eigen::MatrixXd t(12, 7);
@@ -207,9 +176,7 @@ TEST(BemgenCliWindWec, GeneralizedFilesAreTheTransformedMultiBodyFiles) {
     EXPECT_LT(largest(x - expected), 1e-5 * largest(expected)) << "PER " << key.first << " heading " << key.second;
   }
   // The .hst holds the exact linearisation: symmetric hinge couplings, WAMIT's C46 = −ρgV x_B, C64 = 0.
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(7, 7);
-  std::ifstream hst(dir / "gen.hst");
-  for (int i, j; hst >> i >> j;) hst >> c(i - 1, j - 1);
+  const Eigen::MatrixXd& c = gen.stiffness;
   EXPECT_NEAR(c(6, 4), c(4, 6), 1e-6 * c(6, 6));
   EXPECT_LT(c(3, 5), -1e-3 * c(6, 6));
   EXPECT_NEAR(c(5, 3), 0.0, 1e-12 * c(6, 6));  // round-off of the second-order kinematics

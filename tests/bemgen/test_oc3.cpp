@@ -6,16 +6,16 @@
 // X̄ = X/(ρg), C̄ = C/(ρg); here everything is compared in those units. Skips without ../shared.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numbers>
-#include <sstream>
 
 #include "bemgen/hydrostatics.hpp"
 #include "bemgen/solver.hpp"
 #include "helpers.hpp"
 #include "meshes/build.hpp"
+#include "wamit_files.hpp"
 
 namespace {
 
@@ -26,37 +26,28 @@ using Curve = std::map<double, double>;
 
 struct WamitRun {
   std::map<std::pair<int, int>, Curve> added_mass, damping;  // .1: PER I J Ā B̄
-  std::map<int, Curve> excitation;                           // .3 at β = 0: PER β I |X̄| ...
-  std::map<std::pair<int, int>, double> stiffness;           // .hst: I J C̄
+  std::map<int, Curve> excitation;                           // .3 at β = 0: |X̄|
+  Eigen::MatrixXd stiffness;                                 // .hst: C̄
 };
 
-WamitRun read_wamit(const std::filesystem::path& prefix) {
+// The six rigid modes' curves at the finite periods (the limits left out), from the files as read.
+WamitRun curves(const test::WamitFiles& files) {
   WamitRun run;
-  std::ifstream one(prefix.string() + ".1");
-  for (std::string line; std::getline(one, line);) {
-    std::istringstream in(line);
-    double period, a, b = 0.0;
-    int i, j;
-    in >> period >> i >> j >> a >> b;
-    if (period <= 0.0) continue;  // the ω = 0 and ω = ∞ limits
-    run.added_mass[{i, j}][2.0 * kPi / period] = a;
-    run.damping[{i, j}][2.0 * kPi / period] = b;
+  for (const auto& [period, a] : files.added_mass) {
+    if (period <= 0.0) continue;
+    for (int i = 1; i <= 6; ++i) {
+      for (int j = 1; j <= 6; ++j) {
+        run.added_mass[{i, j}][2.0 * kPi / period] = a(i - 1, j - 1);
+        run.damping[{i, j}][2.0 * kPi / period] = files.damping.at(period)(i - 1, j - 1);
+      }
+    }
   }
-  std::ifstream three(prefix.string() + ".3");
-  for (std::string line; std::getline(three, line);) {
-    std::istringstream in(line);
-    double period, heading, modulus;
-    int i;
-    in >> period >> heading >> i >> modulus;
-    if (period > 0.0 && heading == 0.0) run.excitation[i][2.0 * kPi / period] = modulus;
+  for (const auto& [key, x] : files.excitation) {
+    const auto [period, heading] = key;
+    if (period <= 0.0 || heading != 0.0) continue;
+    for (int i = 1; i <= 6; ++i) run.excitation[i][2.0 * kPi / period] = std::abs(x(i - 1));
   }
-  std::ifstream hst(prefix.string() + ".hst");
-  for (std::string line; std::getline(hst, line);) {
-    std::istringstream in(line);
-    int i, j;
-    double c;
-    if (in >> i >> j >> c) run.stiffness[{i, j}] = c;
-  }
+  run.stiffness = files.stiffness;
   return run;
 }
 
@@ -81,7 +72,7 @@ class Oc3 : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (test::shared_data().empty()) return;
-    wamit_ = new WamitRun(read_wamit(test::shared_data() / "oc3/Spar"));
+    wamit_ = new WamitRun(curves(test::read_wamit_files(test::shared_data() / "oc3/Spar", 6)));
     substructure_ =
         new meshes::Substructure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"));
     whole_ = new meshes::PanelMesh(meshes::build_mesh(*substructure_).whole);
@@ -124,7 +115,7 @@ TEST_F(Oc3, HydrostaticsMatchWamit) {
                                             substructure_->reference_point, rho, g);
   // Measured: C33 +0.18 % (WAMIT's waterline polygon has 0.18 % less than the circle's area), C55 +0.18 %.
   for (int k : {2, 4}) {
-    const double reference = wamit_->stiffness.at({k + 1, k + 1});
+    const double reference = wamit_->stiffness(k, k);
     EXPECT_NEAR(c(k, k) / (rho * g), reference, 0.01 * std::abs(reference)) << "C" << k + 1 << k + 1;
   }
 }

@@ -23,6 +23,14 @@ tdsim::Attachment rna() {
   return a;
 }
 
+// A WindWEC pitching state (6 + 1 DOFs) far from rest: metres, radians and their rates.
+std::pair<Eigen::VectorXd, Eigen::VectorXd> large_offset_state() {
+  Eigen::VectorXd q(7), v(7);
+  q << 1.0, -2.0, 0.5, 0.3, -0.4, 0.7, 0.6;
+  v << 0.3, 0.1, -0.2, 0.05, 0.08, -0.03, 0.2;
+  return {q, v};
+}
+
 }  // namespace
 
 TEST(Structure, MassMatrixAtRestIsShapefnsPlusTheAttachments) {
@@ -50,9 +58,7 @@ TEST(Structure, GravityStiffnessAtRestIsShapefns) {
 TEST(Structure, JacobianIsTheRateOfTheExactPositions) {
   const auto s = windwec("pitching");
   const tdsim::Structure structure(s, {});
-  Eigen::VectorXd q(7), v(7);
-  q << 1.0, -2.0, 0.5, 0.3, -0.4, 0.7, 0.6;
-  v << 0.3, 0.1, -0.2, 0.05, 0.08, -0.03, 0.2;
+  const auto [q, v] = large_offset_state();
   const double h = 1e-6;
   for (int component : {0, 1}) {
     const Eigen::Vector3d x1(20.0, 1.0, -1.5), x2(18.0, -1.0, 0.5);
@@ -93,9 +99,7 @@ TEST(Structure, VelocityTermsDoNoWork) {
 TEST(Structure, BiasAccelerationIsTheRateOfTheJacobian) {
   const auto s = windwec("pitching");
   const tdsim::Structure structure(s, {});
-  Eigen::VectorXd q(7), v(7);
-  q << 1.0, -2.0, 0.5, 0.3, -0.4, 0.7, 0.6;
-  v << 0.3, 0.1, -0.2, 0.05, 0.08, -0.03, 0.2;
+  auto [q, v] = large_offset_state();
   const Eigen::Vector3d x(20.0, 1.0, -1.5);
   for (int component : {0, 1}) {
     const Eigen::Matrix<double, 6, 1> bias = structure.bias_acceleration(component, q, v, x);
