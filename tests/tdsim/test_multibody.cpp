@@ -220,9 +220,10 @@ TEST_F(Multibody, TimeSeriesEqualTheGeneralizedOnes) {
       difference += std::pow(a.rows[i][k] - b.rows[i][k], 2);
       reference += std::pow(a.rows[i][k], 2);
     }
-    // Issue #5 asks for 0.5 % RMS. Both routes carry the same data to the files' 7 digits, but each
-    // fits and corrects its own state space (a 7-digit difference can tip a tolerance halving):
-    // measured 3.3e-4 at most.
+    // Issue #5 asks for 0.5 % RMS. Both routes carry the same data to the files' 7 digits and fit at
+    // the same tolerance (270 states each), but each corrects its own fit for passivity, and which
+    // frequencies that iteration constrains follows 7-digit differences (K moved by 0.41 % and
+    // 0.50 %): measured 3.3e-4 at most.
     EXPECT_LT(std::sqrt(difference / reference), 1e-3) << name;
   }
 }
