@@ -10,13 +10,30 @@
 
 namespace tdsim {
 
+namespace {
+
+/// Of J_l(φ) = I + c₁(a) S + c₂(a) S², a = |φ|, S = [φ]×: c₁ = (1 − cos a)/a², c₂ = (a − sin a)/a³
+/// and d₁,₂ = c₁,₂'(a)/a; series below 2e-2 rad, where the closed forms lose digits to cancellation.
+struct LeftJacobianCoefficients {
+  double c1, c2, d1, d2;
+};
+LeftJacobianCoefficients left_jacobian_coefficients(double a) {
+  const double a2 = a * a;
+  if (a < 2e-2) {
+    return {0.5 - a2 / 24.0 + a2 * a2 / 720.0, 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0,
+            -1.0 / 12.0 + a2 / 180.0 - a2 * a2 / 6720.0, -1.0 / 60.0 + a2 / 1260.0 - a2 * a2 / 60480.0};
+  }
+  const double cos_a = std::cos(a), sin_a = std::sin(a);
+  return {(1.0 - cos_a) / a2, (a - sin_a) / (a2 * a), sin_a / (a2 * a) - 2.0 * (1.0 - cos_a) / (a2 * a2),
+          (1.0 - cos_a) / (a2 * a2) - 3.0 * (a - sin_a) / (a2 * a2 * a)};
+}
+
+}  // namespace
+
 Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
-  const double a = phi.norm();
+  const auto c = left_jacobian_coefficients(phi.norm());
   const Eigen::Matrix3d s = shapefn::cross_matrix(phi);
-  // Series below 1e-4 rad: the closed form loses digits to cancellation there.
-  const double c1 = a < 1e-4 ? 0.5 - a * a / 24.0 : (1.0 - std::cos(a)) / (a * a);
-  const double c2 = a < 1e-4 ? 1.0 / 6.0 - a * a / 120.0 : (a - std::sin(a)) / (a * a * a);
-  return Eigen::Matrix3d::Identity() + c1 * s + c2 * s * s;
+  return Eigen::Matrix3d::Identity() + c.c1 * s + c.c2 * s * s;
 }
 
 Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments)
@@ -60,25 +77,12 @@ Eigen::Vector3d Structure::position(int component, const Eigen::VectorXd& q, con
 
 namespace {
 
-/// D J_l(φ)[u], the derivative of the left Jacobian along u: with J_l = I + c₁(a) S + c₂(a) S²,
-/// a = |φ|, S = [φ]×, it is c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (c₁'/a S + c₂'/a S²).
+/// D J_l(φ)[u], the derivative of the left Jacobian along u:
+/// c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (d₁ S + d₂ S²).
 Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& phi, const Eigen::Vector3d& u) {
-  const double a = phi.norm(), a2 = a * a;
+  const auto c = left_jacobian_coefficients(phi.norm());
   const Eigen::Matrix3d s = shapefn::cross_matrix(phi), su = shapefn::cross_matrix(u);
-  double c1, c2, d1, d2;  // d = c'(a)/a
-  if (a < 2e-2) {         // series: the closed forms lose digits to cancellation there
-    c1 = 0.5 - a2 / 24.0 + a2 * a2 / 720.0;
-    c2 = 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0;
-    d1 = -1.0 / 12.0 + a2 / 180.0 - a2 * a2 / 6720.0;
-    d2 = -1.0 / 60.0 + a2 / 1260.0 - a2 * a2 / 60480.0;
-  } else {
-    const double cos_a = std::cos(a), sin_a = std::sin(a);
-    c1 = (1.0 - cos_a) / a2;
-    c2 = (a - sin_a) / (a2 * a);
-    d1 = sin_a / (a2 * a) - 2.0 * (1.0 - cos_a) / (a2 * a2);
-    d2 = (1.0 - cos_a) / (a2 * a2) - 3.0 * (a - sin_a) / (a2 * a2 * a);
-  }
-  return c1 * su + c2 * (su * s + s * su) + phi.dot(u) * (d1 * s + d2 * s * s);
+  return c.c1 * su + c.c2 * (su * s + s * su) + phi.dot(u) * (c.d1 * s + c.d2 * s * s);
 }
 
 }  // namespace
