@@ -78,12 +78,13 @@ int main(int argc, char** argv) {
         for (int stage = 0; stage < 4; ++stage) sink += convolution.force(v);
       },
       repeats);
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(ss.state_count(), 1e-3);
+  const tdsim::StateSpaceRates rates(ss);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(ss.state_count(), 1e-3), dx(ss.state_count());
   const double ss_step = seconds_per_call(
       [&] {
         for (int stage = 0; stage < 4; ++stage) {
-          sink += ss.force(x);
-          x += 1e-9 * ss.derivative(x, v);
+          rates.evaluate(x, v, dx, sink);
+          x += 1e-9 * dx;
         }
       },
       repeats);

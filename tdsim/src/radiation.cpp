@@ -227,22 +227,45 @@ Eigen::MatrixXcd StateSpaceRadiation::transfer(double omega) const {
   return h;
 }
 
-Eigen::VectorXd StateSpaceRadiation::derivative(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const {
-  Eigen::VectorXd dx(x.size());
-  for (const auto& blk : blocks) {
-    dx.segment(blk.offset, blk.order).noalias() =
-        A.block(blk.offset, blk.offset, blk.order, blk.order) * x.segment(blk.offset, blk.order) +
-        B.block(blk.offset, blk.col, blk.order, 1) * velocity(blk.col);
+StateSpaceRates::StateSpaceRates(const StateSpaceRadiation& fit) {
+  const int ns = fit.state_count();
+  diagonal_.resize(ns);
+  lower_.setZero(ns);
+  upper_.setZero(ns);
+  input_.setZero(ns);
+  output_.setZero(ns);
+  column_.assign(std::size_t(ns), 0);
+  row_.assign(std::size_t(ns), 0);
+  for (const auto& blk : fit.blocks) {
+    const auto a = fit.A.block(blk.offset, blk.offset, blk.order, blk.order);
+    for (int r = 0; r < blk.order; ++r) {
+      for (int c = 0; c < blk.order; ++c) {
+        if (std::abs(r - c) > 1 && a(r, c) != 0.0) throw meshes::Error("state-space radiation: A is not tridiagonal");
+      }
+    }
+    for (int k = blk.offset; k < blk.offset + blk.order; ++k) {
+      diagonal_(k) = fit.A(k, k);
+      if (k > blk.offset) lower_(k) = fit.A(k, k - 1);
+      if (k + 1 < blk.offset + blk.order) upper_(k) = fit.A(k, k + 1);
+      input_(k) = fit.B(k, blk.col);
+      output_(k) = fit.C(blk.row, k);
+      column_[std::size_t(k)] = blk.col;
+      row_[std::size_t(k)] = blk.row;
+    }
   }
-  return dx;
 }
 
-Eigen::VectorXd StateSpaceRadiation::force(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(C.rows());
-  for (const auto& blk : blocks) {
-    f(blk.row) -= C.row(blk.row).segment(blk.offset, blk.order).dot(x.segment(blk.offset, blk.order));
+void StateSpaceRates::evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& velocity,
+                               Eigen::Ref<Eigen::VectorXd> rates, Eigen::VectorXd& force) const {
+  const Eigen::Index ns = diagonal_.size();
+  if (ns == 0) return;
+  rates = diagonal_.cwiseProduct(x);
+  rates.tail(ns - 1) += lower_.tail(ns - 1).cwiseProduct(x.head(ns - 1));
+  rates.head(ns - 1) += upper_.head(ns - 1).cwiseProduct(x.tail(ns - 1));
+  for (Eigen::Index k = 0; k < ns; ++k) {
+    rates(k) += input_(k) * velocity(column_[std::size_t(k)]);
+    force(row_[std::size_t(k)]) -= output_(k) * x(k);
   }
-  return f;
 }
 
 namespace {

@@ -81,56 +81,19 @@ class LinearTerms final : public ForceModel {
   Eigen::MatrixXd k_, b_;
 };
 
-/// ẋ = A x + B q̇, F = −C x (the fitted realisation of K). A is block diagonal in 1×1 and 2×2 blocks
-/// (real modal form), so tridiagonal; B and C have one non-zero per state at most: one pass over the
-/// states with contiguous coefficients does the whole product.
+/// ẋ = A x + B q̇, F = −C x (the fitted realisation of K), in one pass over the states.
 class StateSpaceMemory final : public ForceModel {
  public:
-  explicit StateSpaceMemory(const StateSpaceRadiation& fit) {
-    const int ns = fit.state_count();
-    diagonal_.resize(ns);
-    lower_.setZero(ns);
-    upper_.setZero(ns);
-    input_.setZero(ns);
-    output_.setZero(ns);
-    column_.assign(std::size_t(ns), 0);
-    row_.assign(std::size_t(ns), 0);
-    for (const auto& blk : fit.blocks) {
-      const auto a = fit.A.block(blk.offset, blk.offset, blk.order, blk.order);
-      for (int r = 0; r < blk.order; ++r) {
-        for (int c = 0; c < blk.order; ++c) {
-          if (std::abs(r - c) > 1 && a(r, c) != 0.0) throw meshes::Error("state-space radiation: A is not tridiagonal");
-        }
-      }
-      for (int k = blk.offset; k < blk.offset + blk.order; ++k) {
-        diagonal_(k) = fit.A(k, k);
-        if (k > blk.offset) lower_(k) = fit.A(k, k - 1);
-        if (k + 1 < blk.offset + blk.order) upper_(k) = fit.A(k, k + 1);
-        input_(k) = fit.B(k, blk.col);
-        output_(k) = fit.C(blk.row, k);
-        column_[std::size_t(k)] = blk.col;
-        row_[std::size_t(k)] = blk.row;
-      }
-    }
-  }
+  explicit StateSpaceMemory(const StateSpaceRadiation& fit) : rates_(fit) {}
   std::string name() const override { return "radiation (state-space)"; }
-  int state_count() const override { return int(diagonal_.size()); }
+  int state_count() const override { return rates_.state_count(); }
   void add_force(const State& s, const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& force,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>&) const override {
-    const Eigen::Index ns = diagonal_.size();
-    if (ns == 0) return;
-    rates = diagonal_.cwiseProduct(x);
-    rates.tail(ns - 1) += lower_.tail(ns - 1).cwiseProduct(x.head(ns - 1));
-    rates.head(ns - 1) += upper_.head(ns - 1).cwiseProduct(x.tail(ns - 1));
-    for (Eigen::Index k = 0; k < ns; ++k) {
-      rates(k) += input_(k) * s.v(column_[std::size_t(k)]);
-      force(row_[std::size_t(k)]) -= output_(k) * x(k);
-    }
+    rates_.evaluate(x, s.v, rates, force);
   }
 
  private:
-  Eigen::VectorXd diagonal_, lower_, upper_, input_, output_;
-  std::vector<int> column_, row_;
+  StateSpaceRates rates_;
 };
 
 /// −∫ K(t − τ) q̇(τ) dτ over the state's history.

@@ -160,18 +160,29 @@ MemoryForces memory_forces(const tdsim::RetardationFunctions& k, const tdsim::St
   const double fastest = ss.A.eigenvalues().cwiseAbs().maxCoeff();
   const int substeps = std::max(1, int(std::ceil(fastest * k.dt)));
   const double h = k.dt / substeps;
+  const tdsim::StateSpaceRates rates(ss);
+  // ẋ and −C x at (x, q̇).
+  const auto derivative = [&](const Eigen::VectorXd& state, const Eigen::VectorXd& v) {
+    Eigen::VectorXd dx(state.size()), unused = Eigen::VectorXd::Zero(v.size());
+    rates.evaluate(state, v, dx, unused);
+    return dx;
+  };
+  const auto force = [&](const Eigen::VectorXd& state) {
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(ss.C.rows()), dx(state.size());
+    rates.evaluate(state, Eigen::VectorXd::Zero(f.size()), dx, f);
+    return f;
+  };
   Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.state_count());
   for (int m = 0; m <= steps; ++m) {
     const double t = k.dt * m;
     convolution.push(velocity(t));
     out.convolution.push_back(convolution.force(velocity(t)));
-    out.state_space.push_back(ss.force(x));
+    out.state_space.push_back(force(x));
     for (int s = 0; s < substeps; ++s) {
       const double t0 = t + h * s;
-      const Eigen::VectorXd k1 = ss.derivative(x, velocity(t0)),
-                            k2 = ss.derivative(x + 0.5 * h * k1, velocity(t0 + h / 2)),
-                            k3 = ss.derivative(x + 0.5 * h * k2, velocity(t0 + h / 2)),
-                            k4 = ss.derivative(x + h * k3, velocity(t0 + h));
+      const Eigen::VectorXd k1 = derivative(x, velocity(t0)), k2 = derivative(x + 0.5 * h * k1, velocity(t0 + h / 2)),
+                            k3 = derivative(x + 0.5 * h * k2, velocity(t0 + h / 2)),
+                            k4 = derivative(x + h * k3, velocity(t0 + h));
       x += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
   }

@@ -97,10 +97,21 @@ struct StateSpaceRadiation {
   int state_count() const { return static_cast<int>(A.rows()); }
   /// H(iω) = C (iωI − A)^{-1} B ≈ B(ω) + iω (A(ω) − A∞).
   Eigen::MatrixXcd transfer(double omega) const;
-  /// ẋ_r = A_r x_r + B_r q̇, block by block (cost O(Σ order²), not O(ns²)).
-  Eigen::VectorXd derivative(const Eigen::VectorXd& x, const Eigen::VectorXd& velocity) const;
-  /// The memory force −C_r x_r.
-  Eigen::VectorXd force(const Eigen::VectorXd& x) const;
+};
+
+/// The realisation evaluated in one pass over its states: in real modal form A is tridiagonal and B
+/// and C hold one coefficient per state, so ẋ_r and −C_r x_r cost O(states).
+class StateSpaceRates {
+ public:
+  explicit StateSpaceRates(const StateSpaceRadiation& fit);
+  int state_count() const { return static_cast<int>(diagonal_.size()); }
+  /// rates = A_r x + B_r q̇ (overwritten) and force −= C_r x.
+  void evaluate(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::VectorXd& velocity,
+                Eigen::Ref<Eigen::VectorXd> rates, Eigen::VectorXd& force) const;
+
+ private:
+  Eigen::VectorXd diagonal_, lower_, upper_, input_, output_;
+  std::vector<int> column_, row_;  ///< per state: the DOF whose velocity drives it, the DOF it acts on
 };
 
 struct StateSpaceOptions {
