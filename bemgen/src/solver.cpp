@@ -231,12 +231,15 @@ Solver::RankineInfluence Solver::rankine_influence(double image_sign, std::size_
         const auto direct = integral(source, source_moments, x, self);
         const auto mirror = integral(image, image_moments, x, false);
         S(i, j) = direct.potential + image_sign * mirror.potential;
-        // On its own panel the normal velocity is the jump alone, the same at every point.
-        D(i, j) = (self ? normals_[i].dot(direct.gradient) : normal_velocity(source, source_moments, i, direct)) +
-                  image_sign * normal_velocity(image, image_moments, i, mirror);
-        // Two lid panels (z = 0, where the image coincides with the panel): no normal velocity from
-        // another one; on itself, the direct jump twice (from below, like the image's).
-        if (i >= lid_begin && j >= lid_begin) D(i, j) = self ? 2.0 * normals_[i].dot(direct.gradient) : 0.0;
+        if (i >= lid_begin && j >= lid_begin) {
+          // Two lid panels (z = 0, where the image coincides with the panel): no normal velocity from
+          // another one; on itself, the direct jump twice (from below, like the image's).
+          D(i, j) = self ? 2.0 * normals_[i].dot(direct.gradient) : 0.0;
+        } else {
+          // On its own panel the normal velocity is the jump alone, the same at every point.
+          D(i, j) = (self ? normals_[i].dot(direct.gradient) : normal_velocity(source, source_moments, i, direct)) +
+                    image_sign * normal_velocity(image, image_moments, i, mirror);
+        }
         if (seabed) {
           const auto below = integral(*seabed, *seabed_moments, x, false);
           S(i, j) += below.potential;
