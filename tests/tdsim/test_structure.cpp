@@ -101,11 +101,14 @@ TEST(Structure, BiasAccelerationIsTheRateOfTheJacobian) {
   const tdsim::Structure structure(s, {});
   auto [q, v] = large_offset_state();
   const Eigen::Vector3d x(20.0, 1.0, -1.5);
+  // The central difference of J along q̇, times q̇.
+  const auto jacobian_rate = [&](int component) -> Eigen::Matrix<double, 6, 1> {
+    const double h = 1e-5 / v.norm();
+    return (structure.jacobian(component, q + h * v, x) - structure.jacobian(component, q - h * v, x)) * v / (2 * h);
+  };
   for (int component : {0, 1}) {
     const Eigen::Matrix<double, 6, 1> bias = structure.bias_acceleration(component, q, v, x);
-    const double h = 1e-5 / v.norm();
-    const Eigen::Matrix<double, 6, 1> difference =
-        (structure.jacobian(component, q + h * v, x) - structure.jacobian(component, q - h * v, x)) * v / (2 * h);
+    const Eigen::Matrix<double, 6, 1> difference = jacobian_rate(component);
     EXPECT_LT((bias - difference).norm(), 1e-7 * difference.norm()) << component;
     const double k = 1e-3;
     const Eigen::Vector3d second =
@@ -118,10 +121,8 @@ TEST(Structure, BiasAccelerationIsTheRateOfTheJacobian) {
   q.segment<3>(3) << 1e-3, -2e-3, 5e-4;
   q(6) = 1e-3;
   for (int component : {0, 1}) {
-    const Eigen::Matrix<double, 6, 1> bias = structure.bias_acceleration(component, q, v, x);
-    const double h = 1e-5 / v.norm();
-    const Eigen::Matrix<double, 6, 1> difference =
-        (structure.jacobian(component, q + h * v, x) - structure.jacobian(component, q - h * v, x)) * v / (2 * h);
-    EXPECT_LT((bias - difference).norm(), 1e-7 * difference.norm()) << component;
+    const Eigen::Matrix<double, 6, 1> difference = jacobian_rate(component);
+    EXPECT_LT((structure.bias_acceleration(component, q, v, x) - difference).norm(), 1e-7 * difference.norm())
+        << component;
   }
 }
