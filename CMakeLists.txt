@@ -12,7 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SANITIZE "Build with AddressSanitizer, UndefinedBehaviorSanitizer and the libraries' assertions" OFF)
 option(BUILD_TESTING "Build the test suite" ON)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -32,7 +32,10 @@ find_package(CGAL REQUIRED)
 add_library(project_options INTERFACE)
 target_compile_options(project_options INTERFACE -Wall -Wextra -Werror)
 if(SANITIZE)
-  target_compile_options(project_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Every report is fatal (UBSan too), and Eigen's and libstdc++'s bounds assertions are on: build
+  # it without NDEBUG (CMAKE_BUILD_TYPE=Debug). -O1 keeps the physics tests fast enough to run whole.
+  target_compile_options(project_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                   -fno-omit-frame-pointer -O1 -g -D_GLIBCXX_ASSERTIONS)
   target_link_options(project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

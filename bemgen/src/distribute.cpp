@@ -61,8 +61,9 @@ class ByteReader {
   Matrix matrix() {
     const auto rows = count(), cols = count();
     Matrix m(rows, cols);
-    std::memcpy(m.data(), take(sizeof(typename Matrix::Scalar) * rows * cols),
-                sizeof(typename Matrix::Scalar) * rows * cols);
+    const std::size_t bytes = sizeof(typename Matrix::Scalar) * rows * cols;
+    const char* source = take(bytes);
+    if (bytes > 0) std::memcpy(m.data(), source, bytes);  // an empty matrix has no data pointer
     return m;
   }
   std::string text() {

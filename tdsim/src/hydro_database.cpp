@@ -35,12 +35,16 @@ std::vector<Line> read_numbers(const std::filesystem::path& path, const std::str
   for (int number = 1; std::getline(in, text); ++number) {
     std::istringstream words(text);
     std::vector<double> values;
+    bool header = false;
     for (std::string word; words >> word;) {
       std::replace_if(
           word.begin(), word.end(), [](char c) { return c == 'D' || c == 'd'; }, 'E');
       char* end = nullptr;
       const double value = std::strtod(word.c_str(), &end);
       if (end != word.c_str() + word.size()) {
+        // WAMIT's NUMHDR = 1 header (" WAMIT Numeric Output -- Filename ...") before the first numbers.
+        header = lines.empty() && values.empty() && std::isalpha(static_cast<unsigned char>(word[0]));
+        if (header) break;
         throw InputError(fmt::format("{}:{}: expected '{}', got '{}'", path.string(), number, layout, text));
       }
       if (!std::isfinite(value)) {
@@ -49,7 +53,7 @@ std::vector<Line> read_numbers(const std::filesystem::path& path, const std::str
       }
       values.push_back(value);
     }
-    if (values.empty()) continue;
+    if (header || values.empty()) continue;
     if (std::find(counts.begin(), counts.end(), values.size()) == counts.end()) {
       throw InputError(fmt::format("{}:{}: expected '{}', got '{}'", path.string(), number, layout, text));
     }
@@ -79,7 +83,7 @@ std::pair<Eigen::Index, double> bracket(const Eigen::VectorXd& grid, double x) {
   return {k, (x - grid(k)) / (grid(k + 1) - grid(k))};
 }
 
-void read_sidecar(HydroDatabase& db, const meshes::Water& water, double ulen) {
+void read_sidecar(HydroDatabase& db, const meshes::Water& water, std::optional<double> ulen) {
   const auto node = meshes::ConfigNode::load_file(with(db.prefix, ".yaml"));
   auto agree = [&](const char* key, double expected, const char* what) {
     const double value = node.number(key);
@@ -92,7 +96,7 @@ void read_sidecar(HydroDatabase& db, const meshes::Water& water, double ulen) {
   db.density = agree("density", water.density, "density");
   db.gravity = agree("gravity", water.gravity, "gravity");
   db.ulen = node.positive("ulen");
-  if (ulen != 1.0) agree("ulen", ulen, "ULEN");
+  if (ulen) agree("ulen", *ulen, "ULEN");
   db.depth = node.number_or("depth", std::numeric_limits<double>::infinity());
   const auto modes = node.child("modes");
   for (std::size_t k = 0; k < modes.size(); ++k) {
@@ -131,15 +135,17 @@ void default_modes(HydroDatabase& db, int n, const std::filesystem::path& file) 
 
 }  // namespace
 
-HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water, double ulen) {
-  if (!(ulen > 0.0) || !std::isfinite(ulen)) throw InputError(fmt::format("ULEN must be > 0 m, got {}", ulen));
+HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water,
+                         std::optional<double> ulen) {
+  if (ulen && (!(*ulen > 0.0) || !std::isfinite(*ulen)))
+    throw InputError(fmt::format("ULEN must be > 0 m, got {}", *ulen));
   HydroDatabase db;
   db.prefix = prefix;
   db.density = water.density;
   db.gravity = water.gravity;
-  db.ulen = ulen;
+  db.ulen = ulen.value_or(1.0);
   const auto path1 = with(prefix, ".1"), path3 = with(prefix, ".3"), path_hst = with(prefix, ".hst");
-  for (const auto& p : {path1, path3, path_hst}) {
+  for (const auto& p : {path1, path_hst}) {
     if (!std::filesystem::is_regular_file(p)) {
       throw meshes::IoError(fmt::format("the WAMIT file '{}' does not exist", p.string()));
     }
@@ -148,7 +154,10 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
   if (db.has_sidecar) read_sidecar(db, water, ulen);
 
   const auto lines1 = read_numbers(path1, "PER I J A [B]", {4, 5});
-  const auto lines3 = read_numbers(path3, "PER BETA I |X| phase Re Im", {7});
+  // Without a .3 the database has no exciting forces: still water only (System refuses waves).
+  const auto lines3 = std::filesystem::is_regular_file(path3)
+                          ? read_numbers(path3, "PER BETA I |X| phase Re Im", {7})
+                          : std::vector<Line>{};
   const auto lines_hst = read_numbers(path_hst, "I J C", {3});
 
   // The mode count: the highest index of .1 and .hst (WAMIT leaves vanishing entries out of .1 but
@@ -233,12 +242,12 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
     first_line.try_emplace(omega, l.number);
   }
   for (const auto& [omega, ab] : by_omega) {
-    if (!forces.contains(omega)) {
+    if (!forces.empty() && !forces.contains(omega)) {
       throw InputError(fmt::format("{}: no exciting force at the period {:.6g} s of {}", path3.string(),
                                    2.0 * std::numbers::pi / omega, path1.string()));
     }
   }
-  const auto& first = forces.begin()->second;
+  const auto& first = forces.empty() ? std::map<double, Eigen::VectorXcd>{} : forces.begin()->second;
   db.headings_deg.resize(Eigen::Index(first.size()));
   k = 0;
   for (const auto& [heading, x] : first) db.headings_deg(k++) = heading;
@@ -302,12 +311,16 @@ Eigen::MatrixXd HydroDatabase::damping_at(double w) const {
 }
 
 Eigen::VectorXcd HydroDatabase::excitation_at(double w, double heading) const {
+  if (!has_excitation()) {
+    throw InputError(fmt::format("the database '{}' has no exciting forces (no {}.3 file): waves and rao need them",
+                                 prefix.string(), prefix.string()));
+  }
   const Eigen::Index nh = headings_deg.size();
   const double span = headings_deg(nh - 1) - headings_deg(0);
   if (span >= 360.0 - 1e-9) {
     heading = headings_deg(0) + std::fmod(std::fmod(heading - headings_deg(0), 360.0) + 360.0, 360.0);
   } else if (heading < headings_deg(0) - 1e-9 || heading > headings_deg(nh - 1) + 1e-9) {
-    throw InputError(fmt::format("wave heading {} deg is outside the headings {} .. {} deg of the database '{}'",
+    throw InputError(fmt::format("wave heading {:g} deg is outside the headings {:g} .. {:g} deg of the database '{}'",
                                  heading, headings_deg(0), headings_deg(nh - 1), prefix.string()));
   }
   auto at_heading = [&](const Eigen::MatrixXcd& x) -> Eigen::VectorXcd {

@@ -83,7 +83,7 @@ DragMember parse_drag_member(const ConfigNode& node) {
 Hydro parse_hydro(const ConfigNode& node) {
   node.allow_only({"database", "approach", "radiation", "coupling", "constant_omega", "memory_duration",
                    "state_space_tolerance", "additional_damping", "additional_stiffness", "drag_members",
-                   "displaced_volume", "cob"});
+                   "displaced_volume", "cob", "ulen", "allow_not_dissipative"});
   Hydro h;
   h.where = node.where();
   h.database = node.path("database");
@@ -124,6 +124,8 @@ Hydro parse_hydro(const ConfigNode& node) {
   }
   if (node.has("displaced_volume")) h.displaced_volume = node.positive("displaced_volume");
   if (node.has("cob")) h.cob = node.vector3("cob");
+  if (node.has("ulen")) h.ulen = node.positive("ulen");
+  h.allow_not_dissipative = node.boolean_or("allow_not_dissipative", false);
   return h;
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -135,18 +136,30 @@ Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, doubl
 }
 
 Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const RetardationFunctions& k) {
-  // The upper half of the range: there the cut-off of K at its duration matters least.
-  const Eigen::Index m = db.omega.size();
-  const double w_max = db.omega(m - 1);
-  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(db.mode_count(), db.mode_count());
-  int count = 0;
+  // Per entry the median of the estimates at the frequencies with ω T ≥ 4π (there the cut-off of K at
+  // its duration T matters little): an irregular-frequency spike in A(ω), which Ogilvie's relation
+  // then carries into the estimates of its band, moves a mean but not the median.
+  const Eigen::Index n = db.mode_count(), m = db.omega.size();
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, n);
+  const double reliable = 4.0 * std::numbers::pi / k.duration();
+  const double lowest = db.omega(m - 1) >= reliable ? reliable : 0.0;  // a table below 4π/T: all of it
+  std::vector<Eigen::MatrixXd> estimates;
   for (Eigen::Index s = 0; s < m; ++s) {
-    if (db.omega(s) < 0.5 * w_max && s != m - 1) continue;
-    sum +=
-        db.added_mass[s] - added_mass_from_retardation(k, db.omega(s), Eigen::MatrixXd::Zero(sum.rows(), sum.cols()));
-    ++count;
+    if (db.omega(s) >= lowest)
+      estimates.push_back(db.added_mass[std::size_t(s)] - added_mass_from_retardation(k, db.omega(s), zero));
   }
-  return sum / double(count);
+  Eigen::MatrixXd median(n, n);
+  std::vector<double> values(estimates.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (std::size_t e = 0; e < estimates.size(); ++e) values[e] = estimates[e](i, j);
+      const auto middle = values.begin() + std::ptrdiff_t(values.size() / 2);
+      std::nth_element(values.begin(), middle, values.end());
+      median(i, j) = *middle;
+      if (values.size() % 2 == 0) median(i, j) = 0.5 * (*middle + *std::max_element(values.begin(), middle));
+    }
+  }
+  return median;
 }
 
 ConvolutionRadiation::ConvolutionRadiation(RetardationFunctions k) : k_(std::move(k)) {
@@ -492,10 +505,16 @@ class PassivityEnforcement {
     return low;
   }
 
-  /// Corrects the fits' residues; returns whether no eigenvalue is left below −kNegligible.
-  bool enforce() {
+  /// Corrects the fits' residues; returns whether no eigenvalue is left below −kNegligible. Stops
+  /// early (saying why in `stopped()`) at the deadline or when the constraints would outgrow
+  /// kMaxConstraints (their dual matrix is dense: m² doubles).
+  bool enforce(std::chrono::steady_clock::time_point deadline) {
     std::set<double> watched;  // frequencies kept constrained once they have been the deepest of a band
     for (int iteration = 0; iteration < kIterations; ++iteration) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        stopped_ = fmt::format("the passivity correction ran out of time after {} iterations", iteration);
+        break;
+      }
       std::vector<Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>> eigen;
       for (std::size_t g = 0; g < grid_.size(); ++g) eigen.push_back(scaled_eigen(grid_[g], g));
       auto lambda = [&](std::size_t g) { return eigen[g].eigenvalues()(0); };
@@ -525,7 +544,8 @@ class PassivityEnforcement {
           Eigen::VectorXd row = eigenvalue_gradient(g, u);
           if (row.isZero(0.0)) return;  // a DOF without memory
           rows.push_back(std::move(row));
-          bounds.push_back(margin - u.dot(values.head(low).asDiagonal() * (vectors.leftCols(low).transpose() * u)));
+          const Eigen::VectorXd along = vectors.leftCols(low).transpose() * u;  // u in the low eigenvectors
+          bounds.push_back(margin - along.dot(values.head(low).asDiagonal() * along));
         };
         for (Eigen::Index m = 0; m < low; ++m) {
           constrain(vectors.col(m));
@@ -535,10 +555,16 @@ class PassivityEnforcement {
           }
         }
       }
+      if (rows.size() > kMaxConstraints) {
+        stopped_ = fmt::format("the passivity correction stopped at {} constraints (at most {})", rows.size(),
+                               kMaxConstraints);
+        break;
+      }
       apply(solve(rows, bounds));
     }
     return lowest() >= -kNegligible;
   }
+  const std::string& stopped() const { return stopped_; }
 
   /// Max over the entries of the RMS change of K the correction made, relative to each entry's max |K|.
   double change(const std::vector<const EntryData*>& data) const {
@@ -556,6 +582,7 @@ class PassivityEnforcement {
   static constexpr double kNegligible = 1e-9;  ///< scaled: round-off next to peak diagonals of 1
   static constexpr double kMargin = 1e-3;      ///< of the largest scaled eigenvalue at that frequency
   static constexpr int kIterations = 200;
+  static constexpr std::size_t kMaxConstraints = 4000;  ///< 128 MB of dual matrix
 
  private:
   struct Entry {
@@ -692,6 +719,7 @@ class PassivityEnforcement {
   std::vector<double> grid_;
   std::vector<Entry> entries_data_;
   Eigen::VectorXd scale_;
+  std::string stopped_;
 };
 
 /// The passivity grid: the check grid, down to 10⁻³ of its first frequency (B_fit ∝ ω² there), on to
@@ -763,6 +791,9 @@ StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSp
   // is tightened (up to 4 halvings) and the more accurate fit corrected instead.
   StateSpaceRadiation ss;
   StateSpaceOptions attempt = options;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(options.passivity_seconds));
   for (int tightening = 0; tightening <= 4; ++tightening, attempt.tolerance *= 0.5) {
     std::vector<EntryFit> fits;
     std::vector<const EntryData*> data;
@@ -781,8 +812,9 @@ StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSp
     ss = StateSpaceRadiation{};
     ss.tolerance = attempt.tolerance;
     ss.raw_scaled_dissipation = passivity.lowest();
-    ss.dissipative = passivity.enforce();
+    ss.dissipative = passivity.enforce(deadline);
     ss.scaled_dissipation = passivity.lowest();
+    ss.passivity_stopped = passivity.stopped();
     ss.passivity_change = passivity.change(data);
 
     ss.entry_order.assign(std::size_t(n * n), 0);
@@ -808,7 +840,7 @@ StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSp
       ss.B.block(blk.offset, blk.col, blk.order, 1) = fits[e].b;
       ss.C.block(blk.row, blk.offset, 1, blk.order) = fits[e].c.transpose();
     }
-    if (ss.dissipative && within) break;
+    if ((ss.dissipative && within) || !ss.passivity_stopped.empty()) break;
   }
   return ss;
 }

@@ -25,7 +25,7 @@ constexpr double kIndefiniteDamping = 1e-4;
 class WaveExcitation final : public ForceModel {
  public:
   WaveExcitation(const WaveField& waves, const HydroDatabase& db) {
-    const double heading_deg = waves.heading_rad() * 180.0 / pi;
+    const double heading_deg = waves.heading_deg();
     series_ = waves.sample(db.mode_count(), [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) {
       out = omega > 0.0 ? db.excitation_at(omega, heading_deg) : Eigen::VectorXcd::Zero(db.mode_count());
     });
@@ -260,6 +260,30 @@ void decouple(Eigen::MatrixXd& m) {
   m.bottomLeftCorner(m.rows() - 6, 6).setZero();
 }
 
+/// The state-space fit of K, or an InputError that says what to change when no realisation meets
+/// the tolerance (never a fit passed on quietly beyond it).
+StateSpaceRadiation fit_radiation(const Hydro& hydro, const RetardationFunctions& k, const StateSpaceOptions& options) {
+  const auto advice = fmt::format(
+      "raise hydro.state_space_tolerance (now {:g}), shorten hydro.memory_duration (now {:g} s), check that the "
+      "database's frequencies reach where B(ω) has decayed, or use radiation: convolution",
+      hydro.state_space_tolerance, hydro.memory_duration);
+  StateSpaceRadiation fit;
+  try {
+    fit = fit_state_space(k, options);
+  } catch (const meshes::InputError&) {
+    throw;
+  } catch (const meshes::Error& e) {
+    throw meshes::InputError(fmt::format("{}: {}; {}", hydro.where, e.what(), advice));
+  }
+  if (fit.max_relative_rms_error > options.tolerance) {
+    throw meshes::InputError(fmt::format("{}: the state-space fit reproduces K(t) only within {:.3g} % RMS against "
+                                         "the tolerance {:.3g} %; {}",
+                                         hydro.where, 100.0 * fit.max_relative_rms_error, 100.0 * options.tolerance,
+                                         advice));
+  }
+  return fit;
+}
+
 /// The wave samplings the System makes, in its order: the elevation at the origin, the exciting force
 /// on every DOF, the undisturbed velocity (3 components) at every wet drag strip.
 std::vector<int> wave_samplings(const ModelConfig& c, int dofs) {
@@ -277,7 +301,20 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
   waves_ = std::make_unique<WaveField>(config.waves, sim.duration, sim.ramp, config.substructure.water.depth,
                                        config.substructure.water.gravity);
   waves_->require_memory(wave_samplings(config, n));
-  database_ = read_wamit(config.hydro.database, config.substructure.water);
+  if (std::abs(waves_->record_mean()) >= 1e-3) {  // a millimetre: below it, a record's round-off
+    notes_.push_back(fmt::format("the elevation record's mean level, {:.4g} m, is removed (the hydrostatics are "
+                                 "about the still-water level)",
+                                 waves_->record_mean()));
+  }
+  database_ = read_wamit(config.hydro.database, config.substructure.water, config.hydro.ulen);
+  if (!waves_->still()) {
+    if (!database_.has_excitation()) {
+      throw meshes::InputError(fmt::format("{}: the database '{}' has no exciting forces (no .3 file); waves need "
+                                           "them (static, eig, decay and still-water runs do not)",
+                                           config.hydro.where, config.hydro.database.string()));
+    }
+    database_.excitation_at(database_.omega(0), config.waves.heading_deg);  // a heading outside it: refused now
+  }
   dof_names_ = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
   if (config.hydro.approach == Hydro::Approach::Multibody) {
@@ -322,10 +359,11 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
   }
   if (const auto definiteness = database_.damping_definiteness(); definiteness.lowest < -kIndefiniteDamping) {
     notes_.push_back(fmt::format(
-        "the database's B(ω) is not positive semidefinite: scaled λ_min {:.2g} at ω = {:.3g} rad/s, mostly {} — "
-        "irregular frequencies? (bemgen's irregular_frequencies: lid removes them); the state-space fit is "
-        "corrected to be dissipative, the convolution and constant routes use B as it is",
-        definiteness.lowest, definiteness.omega, dof_names_[std::size_t(definiteness.dof)]));
+        "the database's B(ω) is not positive semidefinite: scaled λ_min {:.2g} at ω = {:.3g} rad/s, mostly {} — {}; "
+        "the state-space fit is corrected to be dissipative, the convolution and constant routes use B as it is",
+        definiteness.lowest, definiteness.omega, dof_names_[std::size_t(definiteness.dof)],
+        database_.has_sidecar ? "irregular frequencies? (bemgen's irregular_frequencies: lid removes them)"
+                              : "irregular frequencies or a coarse mesh in the program that wrote it?"));
   }
   elevation_ = waves_->sample(
       1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
@@ -354,7 +392,7 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
       } else {
         StateSpaceOptions fit_options;
         fit_options.tolerance = config.hydro.state_space_tolerance;
-        state_space_ = std::make_unique<StateSpaceRadiation>(fit_state_space(*retardation_, fit_options));
+        state_space_ = std::make_unique<StateSpaceRadiation>(fit_radiation(config.hydro, *retardation_, fit_options));
         notes_.push_back(fmt::format(
             "state-space radiation: {} states, K(t) within {:.2g} % RMS, {}", state_space_->state_count(),
             100.0 * state_space_->max_relative_rms_error,
@@ -363,6 +401,15 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
                               100.0 * state_space_->passivity_change, state_space_->raw_scaled_dissipation)
                 : fmt::format("NOT dissipative: the residue correction left scaled λ_min {:.2g}",
                               state_space_->scaled_dissipation)));
+        if (!state_space_->passivity_stopped.empty()) notes_.push_back(state_space_->passivity_stopped);
+        if (!state_space_->dissipative && !config.hydro.allow_not_dissipative) {
+          throw meshes::InputError(fmt::format(
+              "{}: the state-space fit of the radiation memory is not dissipative (scaled λ_min {:.2g}{}), so it can "
+              "feed energy into the motion; use radiation: convolution, or set hydro.allow_not_dissipative: true to "
+              "run on it anyway",
+              config.hydro.where, state_space_->scaled_dissipation,
+              state_space_->passivity_stopped.empty() ? "" : "; " + state_space_->passivity_stopped));
+        }
         models_.push_back(std::make_unique<StateSpaceMemory>(*state_space_));
       }
       break;
@@ -490,7 +537,8 @@ LinearModel System::linearize(double omega) const {
     m.damping += database_.damping_at(omega);
   }
   for (const auto& model : models_) model->add_linear(omega, m);
-  m.excitation = database_.excitation_at(omega, waves_->heading_rad() * 180.0 / pi);
+  m.excitation = database_.has_excitation() ? database_.excitation_at(omega, waves_->heading_deg())
+                                            : Eigen::VectorXcd::Zero(n);
   return m;
 }
 

@@ -59,6 +59,7 @@ constexpr double megabyte = 1024.0 * 1024.0;
 }  // namespace
 
 double wavenumber(double omega, double depth, double gravity) {
+  if (omega <= 0.0) return 0.0;  // the Newton step below is 0/0 there in finite depth
   const double deep = omega * omega / gravity;
   if (!std::isfinite(depth) || deep * depth > 20.0) return deep;
   // Newton on k tanh(kh) = ω²/g from the shallow-water guess; monotone, converges in a few steps.
@@ -84,6 +85,7 @@ WaveField::WaveField(const Waves& waves, double duration, double ramp, double de
     : depth_(depth),
       gravity_(gravity),
       heading_(waves.heading_deg * pi / 180.0),
+      heading_deg_(waves.heading_deg),
       ramp_(ramp),
       duration_(duration),
       memory_limit_mb_(waves.memory_limit_mb) {
@@ -164,6 +166,12 @@ WaveField::WaveField(const Waves& waves, double duration, double ramp, double de
         const auto& [t1, e1] = samples[j + 1];
         eta[static_cast<std::size_t>((i % n + n) % n)] = e0 + (e1 - e0) * (t - t0) / (t1 - t0);
       }
+      // The record's mean level is removed: tdsim's hydrostatics are about the still-water level, and
+      // a mean left in the zero-padded record would leak into the lowest bins as slow waves.
+      record_mean_ = 0.0;
+      for (long i = lo; i <= hi; ++i) record_mean_ += eta[static_cast<std::size_t>((i % n + n) % n)];
+      record_mean_ /= static_cast<double>(hi - lo + 1);
+      for (long i = lo; i <= hi; ++i) eta[static_cast<std::size_t>((i % n + n) % n)] -= record_mean_;
       std::vector<std::complex<double>> spectrum(static_cast<std::size_t>(n / 2 + 1));
       fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), eta.data(),
                                             reinterpret_cast<fftw_complex*>(spectrum.data()), FFTW_ESTIMATE);

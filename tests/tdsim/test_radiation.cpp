@@ -72,6 +72,41 @@ TEST(StateSpace, ClosedFormKernelIsOrderTwo) {
   }
 }
 
+// Two DOFs with B = f(ω) [[b, c], [c, 2b]], f = ω²/(1+ω²)² and c = 1.01 √2 b: B is indefinite at
+// every ω (det = 2b²f²(1 − 1.01²) < 0): scaled by the diagonal peaks (f_max = 1/4 at ω = 1) it is
+// (f/f_max) [[1, 1.01], [1.01, 1]], eigenvalues (f/f_max)(1 ± 1.01), one slightly negative, one large. The passivity correction then constrains only the low
+// eigenvalue (low = 1 < n = 2) and must still end dissipative, within the tolerance (the kernels are
+// the closed form of ClosedFormTransformPair).
+TEST(StateSpace, PassivityCorrectionLiftsOneEigenvalueOfTwo) {
+  tdsim::HydroDatabase db;
+  db.modes = {{"surge", false}, {"heave", false}};
+  const double coupling = 1.01 * std::sqrt(2.0) * kB;
+  Eigen::Matrix2d shape;
+  shape << kB, coupling, coupling, 2.0 * kB;
+  db.omega = Eigen::VectorXd::LinSpaced(1000, 0.02, 20.0);
+  for (Eigen::Index k = 0; k < db.omega.size(); ++k) {
+    const double w = db.omega(k), f = w * w / std::pow(1.0 + w * w, 2);
+    db.damping.push_back(f * shape);
+    db.added_mass.push_back(Eigen::Matrix2d::Identity() * kAInf);
+  }
+  db.added_mass_infinite = Eigen::Matrix2d::Identity() * kAInf;
+  const auto ss = tdsim::fit_state_space(tdsim::retardation_functions(db, {0.05, 30.0}), {});
+  EXPECT_LT(ss.raw_scaled_dissipation, -1e-3);
+  EXPECT_TRUE(ss.dissipative) << ss.scaled_dissipation;
+  EXPECT_GT(ss.passivity_change, 0.0);
+  EXPECT_LE(ss.passivity_change, ss.tolerance);
+  EXPECT_LE(ss.max_relative_rms_error, ss.tolerance);
+  // Off the correction's own grid: sym Re H(iω) scaled by the diagonal peaks on a fine linear grid.
+  const Eigen::Vector2d scale(1.0 / std::sqrt(0.25 * kB), 1.0 / std::sqrt(0.5 * kB));
+  double lowest = 0.0;
+  for (double omega = 0.0; omega <= 20.0; omega += 0.005) {
+    const Eigen::Matrix2d re = ss.transfer(omega).real();
+    const Eigen::Matrix2d scaled = scale.asDiagonal() * (0.5 * (re + re.transpose())) * scale.asDiagonal();
+    lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scaled).eigenvalues()(0));
+  }
+  EXPECT_GE(lowest, -1e-6);
+}
+
 // OC3 spar: real WAMIT output (../shared/data/oc3), ρ = 1025 kg/m³, g = 9.80665 m/s².
 const meshes::Water kSea{320.0, 1025.0, 9.80665};
 

@@ -26,12 +26,12 @@ constexpr double rho = 1025.0, g = 9.80665;
 // A floating cylinder, radius 5 m, draft 20 m: V = 500π m³, floating freely with m = ρV.
 const double volume = 500.0 * pi, mass = rho * volume;
 
-std::filesystem::path write_cylinder(const std::filesystem::path& dir) {
+std::filesystem::path write_cylinder(const std::filesystem::path& dir, const std::string& depth = "inf") {
   std::ofstream(dir / "substructure.yaml") << fmt::format(
-      "name: cylinder\nwater: {{depth: inf}}\ncomponents:\n  - name: platform\n    geometry: {{type: cylinder, radius: "
+      "name: cylinder\nwater: {{depth: {}}}\ncomponents:\n  - name: platform\n    geometry: {{type: cylinder, radius: "
       "5.0, z_top: 5.0, z_bottom: -20.0}}\n    panel_size: 2.0\n    mass: {}\n    cog: [0, 0, -10]\n    inertia: "
       "[2.0e8, 2.0e8, 2.0e7, 0, 0, 0]\n",
-      mass);
+      depth, mass);
   return dir / "substructure.yaml";
 }
 
@@ -50,9 +50,10 @@ test::SyntheticHydro cylinder_hydro(double heave_damping) {
   return h;
 }
 
-tdsim::ModelConfig cylinder_model(const std::string& name, const test::SyntheticHydro& h, const std::string& extra) {
+tdsim::ModelConfig cylinder_model(const std::string& name, const test::SyntheticHydro& h, const std::string& extra,
+                                  const std::string& depth = "inf") {
   const auto dir = test::scratch_dir("tdsim-" + name);
-  write_cylinder(dir);
+  write_cylinder(dir, depth);
   test::write_synthetic_database(dir / "cyl", h);
   std::ofstream(dir / "model.yaml") << fmt::format(
       "name: {}\nsubstructure: substructure.yaml\nhydro: {{database: cyl, radiation: constant, constant_omega: 1.0, "
@@ -135,6 +136,47 @@ TEST(System, BadInputIsOneClearError) {
   expect_error("simulation: {duration: 10, dt: 0.01, integrator: rk5}\n", "unknown integrator 'rk5'");
   // Heave at ~0.24 rad/s is slow; a 30 s step is not.
   expect_error("simulation: {duration: 300, dt: 30.0}\n", "too large for rk4");
+}
+
+// In finite depth (320 m and 30 m, where k h at the 9 s wave is 0.63 and the record's ω = 0 bin meets
+// k(0) = 0) an elevation record written from a regular wave drives the cylinder as that regular wave
+// does: the same heave and elevation once the record's start has passed (it begins 288 s before the run).
+TEST(System, ElevationRecordInFiniteDepthEqualsTheRegularWave) {
+  auto h = cylinder_hydro(2.0e5);
+  h.excitation[2] = rho * g * 25.0 * pi;  // Froude–Krylov heave force of the waterplane, per m
+  for (const std::string depth : {"320", "30"}) {
+    const std::string rest = "simulation: {duration: 300, dt: 0.02}\noutput: {file: out/x.out}\n";
+    const auto regular_config =
+        cylinder_model("regular-" + depth, h, "waves: {type: regular, height: 2.0, period: 9.0}\n" + rest, depth);
+    const tdsim::System regular(regular_config);
+    const auto& field = regular.waves();
+    const auto eta = field.sample(
+        1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); });
+    const auto record = regular_config.file.parent_path() / "eta.txt";
+    {
+      std::ofstream f(record);
+      // 76 whole periods, from 288 s before the run to 96 s after it (between samples, the band-limited
+      // record rings from its cut ends as 1/(π × samples away)): the mean removed is an endpoint's 1/6841.
+      for (int i = -2880; i <= 3960; ++i) f << fmt::format("{:.17g} {:.17g}\n", 0.1 * i, eta.at(0.1 * i, 0));
+    }
+    const tdsim::System recorded(
+        cylinder_model("record-" + depth, h, fmt::format("waves: {{type: elevation, file: {}}}\n", record.string()) + rest,
+                       depth));
+    auto options = tdsim::run_options(regular);
+    options.keep_dofs = true;
+    const auto a = tdsim::simulate(regular, regular.initial_state(), options);
+    const auto b = tdsim::simulate(recorded, recorded.initial_state(), options);
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+      if (a.rows[i][0] < 150.0) continue;  // the heave's transient (ζ ≈ 0.05) from the common start
+      worst = std::max(worst, std::abs(a.dofs[i][2] - b.dofs[i][2]));
+      largest = std::max(largest, std::abs(a.dofs[i][2]));
+      EXPECT_NEAR(a.rows[i][1], b.rows[i][1], 1e-3) << "Wave1Elev at " << a.rows[i][0] << " s, depth " << depth;
+    }
+    EXPECT_GT(largest, 0.5) << depth;
+    EXPECT_LT(worst, 1e-3 * largest) << depth;
+  }
 }
 
 // The wave samplings' memory is checked before anything expensive: a model over waves.memory_limit_mb

@@ -100,14 +100,19 @@ TEST(Waves, JonswapSeaReproducesHsAndTp) {
   EXPECT_NEAR(peak, wp, dw);
 }
 
+// The record comes back less its mean level (tdsim's hydrostatics are about the still-water level),
+// here 0.25 m of offset plus what the cosines leave over the 200 s.
 TEST(Waves, ElevationRecordIsReproduced) {
   const auto dir = test::scratch_dir("tdsim-elevation");
+  const auto record = [](double t) { return 0.25 + 0.7 * std::cos(0.6 * t + 0.3) + 0.2 * std::sin(1.3 * t); };
+  double mean = 0.0;
   {
     std::ofstream f(dir / "eta.txt");
     f << "# t eta\n";
     for (int i = 0; i <= 4000; ++i) {
       const double t = i * 0.05;
-      f << t << ' ' << 0.7 * std::cos(0.6 * t + 0.3) + 0.2 * std::sin(1.3 * t) << '\n';
+      f << fmt::format("{} {:.17g}\n", t, record(t));
+      mean += record(t) / 4001.0;
     }
   }
   tdsim::Waves w;
@@ -116,9 +121,8 @@ TEST(Waves, ElevationRecordIsReproduced) {
   const tdsim::WaveField field(w, 200.0, 0.0, INFINITY, g);
   const auto eta = field.sample(
       1, [&](double om, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = field.elevation_transfer(om, 0.0, 0.0); });
-  for (double t : {1.0, 50.025, 123.4}) {
-    EXPECT_NEAR(eta.at(t, 0), 0.7 * std::cos(0.6 * t + 0.3) + 0.2 * std::sin(1.3 * t), 1e-3) << t;
-  }
+  EXPECT_NEAR(field.record_mean(), mean, 1e-12);
+  for (double t : {1.0, 50.025, 123.4}) EXPECT_NEAR(eta.at(t, 0), record(t) - mean, 1e-3) << t;
   try {
     const tdsim::WaveField longer(w, 500.0, 0.0, INFINITY, g);
     ADD_FAILURE() << "a run longer than the record was accepted";

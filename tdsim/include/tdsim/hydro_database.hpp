@@ -45,6 +45,8 @@ struct HydroDatabase {
   std::vector<ComponentBuoyancy> components;  ///< from the sidecar, else empty
 
   int mode_count() const { return static_cast<int>(modes.size()); }
+  /// False without a .3 file: the database serves still water only.
+  bool has_excitation() const { return !excitation.empty(); }
 
   /// Linear in ω. Below the first frequency: towards A(0) when known, else held; above the last:
   /// A∞ + (A(ω_max) − A∞)(ω_max/ω)², which tends to A∞ as A(ω) does.
@@ -53,7 +55,8 @@ struct HydroDatabase {
   /// damping_tail_exponents() — the same B(ω) the retardation functions transform.
   Eigen::MatrixXd damping_at(double omega) const;
   /// Linear in ω and heading (periodic in heading when the headings span 360°). Held below the
-  /// first frequency, zero above the last. A heading outside a span under 360° is an InputError.
+  /// first frequency, zero above the last. A heading outside a span under 360°, or a database without
+  /// exciting forces, is an InputError.
   Eigen::VectorXcd excitation_at(double omega, double heading_deg) const;
 
   /// Per entry, p of the tail B(ω) = B(ω_max) (ω_max/ω)^p beyond ω_max: on the diagonal the log-log
@@ -72,11 +75,13 @@ struct HydroDatabase {
   DampingDefiniteness damping_definiteness() const;
 };
 
-/// Reads <prefix>.1, .3, .hst (+ <prefix>.yaml, bemgen's sidecar, when present) and redimensionalises
-/// with the water's density and gravity (WAMIT rule: README, bemgen "Outputs"; ULEN from the sidecar,
-/// else `ulen`). Errors (meshes::InputError / IoError): missing file, unparsable line (file:line and
-/// what was expected), NaN/Inf, a mode index beyond the others, inconsistent frequencies between .1
-/// and .3, sidecar ρ/g (or ULEN, when `ulen` ≠ 1) that disagree with `water`.
-HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water, double ulen = 1.0);
+/// Reads <prefix>.1, .hst and, when present, .3 (+ <prefix>.yaml, bemgen's sidecar) and
+/// redimensionalises with the water's density and gravity (WAMIT rule: README, bemgen "Outputs"; ULEN
+/// `ulen` when given, else the sidecar's, else 1). Text lines before a file's first numbers (WAMIT's
+/// NUMHDR header) are skipped. Errors (meshes::InputError / IoError): a missing .1 or .hst,
+/// unparsable line (file:line and what was expected), NaN/Inf, a mode index beyond the others,
+/// inconsistent frequencies between .1 and .3, sidecar ρ/g (or ULEN, when given) that disagree.
+HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water,
+                         std::optional<double> ulen = std::nullopt);
 
 }  // namespace tdsim

@@ -57,6 +57,8 @@ struct Hydro {
   std::vector<DragMember> drag_members;
   std::optional<double> displaced_volume;  ///< m³ (databases without a sidecar)
   std::optional<Eigen::Vector3d> cob;      ///< m
+  std::optional<double> ulen;              ///< m, WAMIT's length scale (default: the sidecar's, else 1)
+  bool allow_not_dissipative = false;      ///< run on a state-space fit the correction left not dissipative
   std::string where;
 };
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "tdsim/hydro_database.hpp"
@@ -34,8 +35,9 @@ RetardationFunctions retardation_functions(const HydroDatabase& db, const Retard
 /// B(ω) = ∫₀^T K(t) cos ωt dt, A(ω) − A∞ = −(1/ω) ∫₀^T K(t) sin ωt dt.
 Eigen::MatrixXd damping_from_retardation(const RetardationFunctions& k, double omega);
 Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, double omega, const Eigen::MatrixXd& a_inf);
-/// A∞ from Ogilvie's relation A∞ = A(ω) + (1/ω) ∫₀^T K(t) sin ωt dt, averaged over the database's
-/// frequencies (used when the database has no PER = 0).
+/// A∞ from Ogilvie's relation A∞ = A(ω) + (1/ω) ∫₀^T K(t) sin ωt dt: per entry the median of its
+/// values at the database's frequencies with ω T ≥ 4π (all of them when none is), robust to an
+/// irregular-frequency spike (used when the database has no PER = 0).
 Eigen::MatrixXd infinite_frequency_added_mass(const HydroDatabase& db, const RetardationFunctions& k);
 
 /// Direct convolution μ(t) = ∫₀^t K(t−τ) q̇(τ) dτ over the stored history (trapezoid rule at the
@@ -89,6 +91,7 @@ struct StateSpaceRadiation {
   /// the correction's largest change of an entry's K, RMS relative to its max |K| (included in
   /// max_relative_rms_error)
   double passivity_change = 0.0;
+  std::string passivity_stopped;  ///< why the correction stopped before it was done (empty: it was not cut short)
   struct Block {
     int row, col, offset, order;  ///< entry (row, col); its states offset .. offset + order − 1
   };
@@ -117,6 +120,7 @@ class StateSpaceRates {
 struct StateSpaceOptions {
   double tolerance = 0.02;  ///< relative RMS error of each entry's K, relative to its max |K|
   int max_order = 12;
+  double passivity_seconds = 60.0;  ///< wall-clock budget of the passivity correction, all attempts together
 };
 
 /// Per entry: the eigensystem realisation (Kung) of the Hankel matrix of K samples gives the poles
@@ -124,7 +128,8 @@ struct StateSpaceOptions {
 /// order whose K (RMS) and H(iω) (max over ω = 0 and 400 frequencies from π/T to π/dt) are both
 /// within the tolerance is kept (else the most accurate). Entries whose K vanishes are skipped. The
 /// residues are then corrected, poles kept, until the fit is dissipative (residue perturbation); if
-/// that fails the tolerance is halved and the whole repeated, up to 4 times.
+/// that fails the tolerance is halved and the whole repeated, up to 4 times, within the time and
+/// size bounds of the correction (passivity_stopped says when one cut it short).
 StateSpaceRadiation fit_state_space(const RetardationFunctions& k, const StateSpaceOptions& options);
 
 }  // namespace tdsim

@@ -41,9 +41,12 @@ class WaveField {
 
   bool still() const { return amplitudes_.empty(); }
   double heading_rad() const { return heading_; }
+  double heading_deg() const { return heading_deg_; }  ///< as given (no round trip through radians)
   double delta_omega() const { return delta_omega_; }
   const std::vector<std::complex<double>>& amplitudes() const { return amplitudes_; }  ///< at ω_k = k Δω
   double ramp(double t) const;
+  /// An elevation record's mean level (m), removed from the record (0 for the other wave types).
+  double record_mean() const { return record_mean_; }
   /// The highest frequency the sampling resolves (128 samples per period), rad/s.
   double highest_omega() const { return highest_; }
   /// Bytes held by every Responses sampled from this field so far.
@@ -97,8 +100,8 @@ class WaveField {
   };
   SamplingGrid sampling_grid() const;
 
-  double depth_, gravity_, heading_, ramp_, duration_;
-  double delta_omega_ = 0.0, sample_step_ = 0.0, highest_ = 0.0;
+  double depth_, gravity_, heading_, heading_deg_, ramp_, duration_;
+  double delta_omega_ = 0.0, sample_step_ = 0.0, highest_ = 0.0, record_mean_ = 0.0;
   double memory_limit_mb_;
   std::vector<std::complex<double>> amplitudes_;
   mutable std::size_t sampled_bytes_ = 0;  ///< what sample() has handed out, for the limit and the report
