@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(tdsim src/analysis.cpp src/hydro_database.cpp src/integrators.cpp src/model_config.cpp src/multibody.cpp src/radiation.cpp
-                  src/simulation.cpp src/structure.cpp src/system.cpp src/waves.cpp)
+                  src/simulation.cpp src/structure.cpp src/system.cpp src/wamit_out.cpp src/waves.cpp)
 target_include_directories(tdsim PUBLIC include)
 target_link_libraries(tdsim PUBLIC bemgen PRIVATE project_options PkgConfig::FFTW3)
 
