@@ -34,8 +34,10 @@ target_compile_options(project_options INTERFACE -Wall -Wextra -Werror)
 if(SANITIZE)
   # Every report is fatal (UBSan too), and Eigen's and libstdc++'s bounds assertions are on: build
   # it without NDEBUG (CMAKE_BUILD_TYPE=Debug). -O1 keeps the physics tests fast enough to run whole.
+  # GCC 12's -Wmaybe-uninitialized reports false positives inside CGAL's boost::optional under ASan.
   target_compile_options(project_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
-                                                   -fno-omit-frame-pointer -O1 -g -D_GLIBCXX_ASSERTIONS)
+                                                   -fno-omit-frame-pointer -O1 -g -D_GLIBCXX_ASSERTIONS
+                                                   -Wno-maybe-uninitialized)
   target_link_options(project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

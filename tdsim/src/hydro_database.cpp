@@ -13,6 +13,7 @@
 #include "meshes/config.hpp"
 #include "meshes/error.hpp"
 #include "tdsim/radiation.hpp"
+#include "tdsim/wamit_out.hpp"
 
 namespace tdsim {
 
@@ -120,16 +121,50 @@ void read_sidecar(HydroDatabase& db, const meshes::Water& water, std::optional<d
   }
 }
 
-/// Rigid modes per body when there is no sidecar (real WAMIT output): surge .. yaw, then surge2 ...
+/// What the .out says against what the model and water say: the model's value wins (ULEN only when
+/// the model gives one; else the sidecar's, else the .out's), and a disagreement is a note.
+void reconcile_out(HydroDatabase& db, const WamitOut& out, const meshes::Water& water, std::optional<double> ulen) {
+  const auto differ = [](double a, double b) { return std::abs(a - b) > 1e-6 * std::max(std::abs(a), std::abs(b)); };
+  const auto where = [&](int line) { return fmt::format("{}:{}", out.path.string(), line); };
+  if (out.ulen) {
+    if (ulen && differ(*ulen, *out.ulen)) {
+      db.notes.push_back(fmt::format("{}: ULEN {:g} m, but hydro.ulen = {:g} m is used", where(out.line_of_ulen),
+                                     *out.ulen, *ulen));
+    } else if (!ulen && !db.has_sidecar) {
+      db.ulen = *out.ulen;
+    }
+  }
+  if (out.gravity && differ(*out.gravity, water.gravity)) {
+    db.notes.push_back(fmt::format("{}: gravity {:g} m/s², but the water's {:g} m/s² is used",
+                                   where(out.line_of_gravity), *out.gravity, water.gravity));
+  }
+  if (out.density && differ(*out.density, water.density)) {
+    db.notes.push_back(fmt::format("{}: water density {:g} kg/m³, but the water's {:g} kg/m³ is used",
+                                   where(out.line_of_density), *out.density, water.density));
+  }
+  if (out.depth && (std::isinf(*out.depth) != std::isinf(water.depth) ||
+                    (std::isfinite(water.depth) && differ(*out.depth, water.depth)))) {
+    db.notes.push_back(fmt::format("{}: water depth {:g} m, but the substructure's water is {:g} m deep",
+                                   where(out.line_of_depth), *out.depth, water.depth));
+  }
+}
+
+/// Modes when there is no sidecar (real WAMIT output): surge .. yaw, then provisional names for the
+/// rest — more bodies (surge2 …) or generalized modes (mode7 …); the System names them from the
+/// model's hydro.bodies or hydro.modes.
 void default_modes(HydroDatabase& db, int n, const std::filesystem::path& file) {
-  if (n % 6 != 0) {
+  if (n < 6) {
     throw InputError(fmt::format("{}: {} modes without a sidecar '{}'; real WAMIT output has 6 rigid modes per body",
                                  file.string(), n, with(db.prefix, ".yaml").string()));
   }
   static const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (int k = 0; k < n; ++k) {
     const int body = k / 6 + 1;
-    db.modes.push_back({body == 1 ? names[k % 6] : fmt::format("{}{}", names[k % 6], body), k % 6 >= 3});
+    if (n % 6 != 0 && k >= 6) {
+      db.modes.push_back({fmt::format("mode{}", k + 1), false});
+    } else {
+      db.modes.push_back({body == 1 ? names[k % 6] : fmt::format("{}{}", names[k % 6], body), k % 6 >= 3});
+    }
   }
 }
 
@@ -152,6 +187,10 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
   }
   db.has_sidecar = std::filesystem::is_regular_file(with(prefix, ".yaml"));
   if (db.has_sidecar) read_sidecar(db, water, ulen);
+  if (std::filesystem::is_regular_file(with(prefix, ".out"))) {
+    db.out = read_wamit_out(with(prefix, ".out"));
+    reconcile_out(db, *db.out, water, ulen);
+  }
 
   const auto lines1 = read_numbers(path1, "PER I J A [B]", {4, 5});
   // Without a .3 the database has no exciting forces: still water only (System refuses waves).

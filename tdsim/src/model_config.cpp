@@ -83,7 +83,7 @@ DragMember parse_drag_member(const ConfigNode& node) {
 Hydro parse_hydro(const ConfigNode& node) {
   node.allow_only({"database", "approach", "radiation", "coupling", "constant_omega", "memory_duration",
                    "state_space_tolerance", "additional_damping", "additional_stiffness", "drag_members",
-                   "displaced_volume", "cob", "ulen", "allow_not_dissipative"});
+                   "displaced_volume", "cob", "ulen", "allow_not_dissipative", "bodies", "modes"});
   Hydro h;
   h.where = node.where();
   h.database = node.path("database");
@@ -126,6 +126,16 @@ Hydro parse_hydro(const ConfigNode& node) {
   if (node.has("cob")) h.cob = node.vector3("cob");
   if (node.has("ulen")) h.ulen = node.positive("ulen");
   h.allow_not_dissipative = node.boolean_or("allow_not_dissipative", false);
+  for (const char* key : {"bodies", "modes"}) {
+    const auto list = node.optional_child(key);
+    if (!list) continue;
+    auto& names = std::string(key) == "bodies" ? h.bodies : h.modes;
+    for (std::size_t i = 0; i < list->size(); ++i) names.push_back(list->element(i).as_string());
+  }
+  if (!h.bodies.empty() && h.approach != Hydro::Approach::Multibody)
+    node.child("bodies").fail("hydro.bodies names WAMIT's bodies for approach: multibody");
+  if (!h.modes.empty() && h.approach != Hydro::Approach::Generalized)
+    node.child("modes").fail("hydro.modes names a generalized database's modes 7… for approach: generalized");
   return h;
 }
 

@@ -6,7 +6,9 @@
 #include <array>
 #include <complex>
 
+#include "meshes/build.hpp"
 #include "meshes/error.hpp"
+#include "meshes/hydrostatics.hpp"
 
 namespace tdsim {
 
@@ -14,19 +16,26 @@ namespace {
 
 constexpr std::array<const char*, 6> rigid_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
+std::vector<std::string> component_names(const meshes::Substructure& s) {
+  std::vector<std::string> names;
+  for (const auto& c : s.components) names.push_back(c.name);
+  return names;
+}
+
 void check_layout(const HydroDatabase& db, const meshes::Substructure& s) {
   const int components = static_cast<int>(s.components.size());
-  if (!db.has_sidecar) {
-    throw meshes::InputError(fmt::format(
-        "the database '{}' has no sidecar ({}.yaml), so nothing names its bodies; approach: multibody needs "
-        "bemgen's per-component-rigid database",
-        db.prefix.string(), db.prefix.string()));
-  }
+
   if (db.mode_count() != 6 * components) {
     throw meshes::InputError(
         fmt::format("the database '{}' has {} modes but approach: multibody needs 6 per component (6 × {} = {}); "
                     "write it with bemgen's modes: per-component-rigid",
                     db.prefix.string(), db.mode_count(), components, 6 * components));
+  }
+  if (!db.has_sidecar && db.modes[0].name == "surge") {
+    throw meshes::InputError(fmt::format(
+        "the database '{}' has no sidecar ({}.yaml), so nothing names its bodies; give hydro.bodies (the "
+        "substructure's component of each WAMIT body, in WAMIT's order) or use bemgen's per-component-rigid database",
+        db.prefix.string(), db.prefix.string()));
   }
   for (int c = 0; c < components; ++c) {
     const auto& name = s.components[static_cast<std::size_t>(c)].name;
@@ -79,6 +88,89 @@ std::vector<RotationDof> rotation_dofs(const meshes::Substructure& s, const std:
 }
 
 }  // namespace
+
+HydroDatabase label_wamit_bodies(const HydroDatabase& wamit, const meshes::Substructure& s,
+                                const std::vector<std::string>& bodies) {
+  const std::size_t count = s.components.size();
+  if (wamit.has_sidecar) {
+    throw meshes::InputError(fmt::format("hydro.bodies is for WAMIT output without a sidecar; the sidecar '{}.yaml' "
+                                         "names the bodies of '{}' already",
+                                         wamit.prefix.string(), wamit.prefix.string()));
+  }
+  if (bodies.size() != count) {
+    throw meshes::InputError(fmt::format("hydro.bodies names {} bodies but the substructure has {} components ({})",
+                                         bodies.size(), count, fmt::join(component_names(s), ", ")));
+  }
+  if (wamit.mode_count() != 6 * int(count)) {
+    throw meshes::InputError(fmt::format(
+        "the database '{}' has {} modes, but {} bodies of 6 rigid modes need {}{}", wamit.prefix.string(),
+        wamit.mode_count(), count, 6 * count,
+        wamit.out ? fmt::format(" ({} lists {} bodies)", wamit.out->path.filename().string(), wamit.out->bodies.size())
+                  : ""));
+  }
+  const bool out_bodies = wamit.out && wamit.out->bodies.size() == count;
+  if (wamit.out && !out_bodies) {
+    throw meshes::InputError(fmt::format("{} lists {} bodies but hydro.bodies names {}", wamit.out->path.string(),
+                                         wamit.out->bodies.size(), count));
+  }
+  std::vector<int> body_of(count, -1);  // component → WAMIT body
+  for (std::size_t b = 0; b < count; ++b) {
+    const int c = s.find(bodies[b]);
+    if (c < 0) {
+      throw meshes::InputError(fmt::format("hydro.bodies: '{}' is not a component (expected one of: {})", bodies[b],
+                                           fmt::join(component_names(s), ", ")));
+    }
+    if (body_of[std::size_t(c)] >= 0) throw meshes::InputError(fmt::format("hydro.bodies: '{}' twice", bodies[b]));
+    body_of[std::size_t(c)] = int(b);
+  }
+  // WAMIT's body b has its 6 modes about its own origin: that must be the component's reference point.
+  std::optional<meshes::BuiltMesh> mesh;  // for volumes and centres of buoyancy the .out does not give
+  HydroDatabase db = wamit;
+  db.modes.clear();
+  db.components.clear();
+  db.static_buoyancy = Eigen::VectorXd::Zero(6 * Eigen::Index(count));
+  const double rho_g = db.density * db.gravity;
+  for (std::size_t c = 0; c < count; ++c) {
+    const auto& name = s.components[c].name;
+    const Eigen::Vector3d reference = shapefn::component_reference(s, int(c));
+    for (int k = 0; k < 6; ++k) db.modes.push_back({name + "_" + rigid_names[std::size_t(k)], k >= 3});
+    double volume;
+    Eigen::Vector3d cob;
+    const WamitOutBody* body = out_bodies ? &wamit.out->bodies[std::size_t(body_of[c])] : nullptr;
+    if (body && ((body->origin - reference).norm() > 1e-3 || body->heading_deg != 0.0)) {
+      throw meshes::InputError(fmt::format(
+          "{}:{}: WAMIT body {} ('{}') has its origin at ({:g}, {:g}, {:g}) m, PHIBODY {:g}°, but the component's "
+          "reference point is ({:g}, {:g}, {:g}) m with the global axes; its modes must be about that point",
+          wamit.out->path.string(), body->line, body_of[c] + 1, name, body->origin.x(), body->origin.y(),
+          body->origin.z(), body->heading_deg, reference.x(), reference.y(), reference.z()));
+    }
+    if (body && body->volume && body->cob) {
+      volume = *body->volume;
+      cob = body_to_global(*body, *body->cob);
+    } else {
+      if (!mesh) mesh = meshes::build_mesh(s);
+      const auto h = meshes::compute_hydrostatics(mesh->whole, reference, int(c));
+      volume = h.volume;
+      cob = h.cob;
+    }
+    db.components.push_back({name, volume, cob});
+    const double w = rho_g * volume;
+    db.static_buoyancy.segment<6>(6 * Eigen::Index(c)) << 0.0, 0.0, w, w * (cob - reference).y(),
+        -w * (cob - reference).x(), 0.0;
+  }
+  // The 6 × 6 blocks in the substructure's component order: new mode 6c + k is WAMIT's 6 body_of[c] + k.
+  Eigen::VectorXi order(6 * Eigen::Index(count));
+  for (std::size_t c = 0; c < count; ++c)
+    for (int k = 0; k < 6; ++k) order(6 * Eigen::Index(c) + k) = 6 * body_of[c] + k;
+  const auto permute = [&](const auto& m) { return m(order, order).eval(); };
+  for (auto& a : db.added_mass) a = permute(a);
+  for (auto& b : db.damping) b = permute(b);
+  if (db.added_mass_zero) db.added_mass_zero = permute(*db.added_mass_zero);
+  db.added_mass_infinite = permute(db.added_mass_infinite);
+  db.hydrostatic_stiffness = permute(db.hydrostatic_stiffness);
+  for (auto& x : db.excitation) x = x(order, Eigen::indexing::all).eval();
+  return db;
+}
 
 Eigen::MatrixXd stacked_kinematic_map(const meshes::Substructure& s, const std::vector<shapefn::GeneralizedMode>& m) {
   const int components = static_cast<int>(s.components.size());
@@ -137,7 +229,7 @@ HydroDatabase reduce_multibody(const HydroDatabase& mb, const meshes::Substructu
   g.gravity = mb.gravity;
   g.ulen = mb.ulen;
   g.depth = mb.depth;
-  g.has_sidecar = true;
+  g.has_sidecar = mb.has_sidecar;
   for (int k = 0; k < 6; ++k) g.modes.push_back({rigid_names[static_cast<std::size_t>(k)], k >= 3});
   for (const auto& m : modes) g.modes.push_back({m.name, m.kind == shapefn::ModeKind::Rotation});
   g.omega = mb.omega;

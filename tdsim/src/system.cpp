@@ -228,12 +228,20 @@ class MorisonDrag final : public ForceModel {
 
 /// F0 of a database without a sidecar: the buoyancy ρ g V at the centre of buoyancy, on the 6 rigid
 /// DOFs about the reference point (HydroDyn's balance); V and the cob from the substructure's geometry.
-Eigen::VectorXd rigid_static_buoyancy(const ModelConfig& c, int n, std::vector<std::string>& notes) {
+Eigen::VectorXd rigid_static_buoyancy(const ModelConfig& c, const HydroDatabase& db, int n,
+                                      std::vector<std::string>& notes) {
   double volume;
   Eigen::Vector3d cob;
+  const WamitOutBody* body = db.out && db.out->bodies.size() == 1 ? &db.out->bodies[0] : nullptr;
   if (c.hydro.displaced_volume && c.hydro.cob) {
     volume = *c.hydro.displaced_volume;
     cob = *c.hydro.cob;
+  } else if (body && body->volume && body->cob) {
+    volume = c.hydro.displaced_volume.value_or(*body->volume);
+    cob = c.hydro.cob.value_or(body_to_global(*body, *body->cob));
+    notes.push_back(fmt::format("displaced volume {:.6g} m³ and centre of buoyancy ({:.4g}, {:.4g}, {:.4g}) m from "
+                                "{}",
+                                volume, cob.x(), cob.y(), cob.z(), db.out->path.filename().string()));
   } else {
     const auto built = meshes::build_mesh(c.substructure);
     const auto h = meshes::compute_hydrostatics(built.whole, c.substructure.reference_point);
@@ -258,6 +266,53 @@ void decouple(Eigen::MatrixXd& m) {
   if (m.rows() <= 6) return;
   m.topRightCorner(6, m.cols() - 6).setZero();
   m.bottomLeftCorner(m.rows() - 6, 6).setZero();
+}
+
+/// Generalized WAMIT output without a sidecar (6 rigid modes, then NEWMDS generalized ones): `names`
+/// says which DOF each mode 7… is; the modes are put in the DOF order. Without names a database of
+/// more than 6 modes is refused — 12 modes may be two bodies as well as 6 generalized modes, and a
+/// count that happens to match the DOFs proves nothing.
+void name_generalized_modes(HydroDatabase& db, const std::vector<std::string>& names,
+                            const std::vector<std::string>& dofs, const std::vector<bool>& rotation) {
+  const int n = db.mode_count();
+  if (names.empty()) {
+    const bool bodies = db.out && db.out->bodies.size() > 1;
+    throw meshes::InputError(fmt::format(
+        "the database '{}' has {} modes and no sidecar to name them{}: for generalized modes (NEWMDS) name modes "
+        "7…{} with hydro.modes (DOFs: {}); for several bodies use approach: multibody with hydro.bodies",
+        db.prefix.string(), n,
+        bodies ? fmt::format(" ({} lists {} bodies)", db.out->path.filename().string(), db.out->bodies.size()) : "",
+        n, fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
+  }
+  if (int(names.size()) != n - 6 || int(dofs.size()) != n) {
+    throw meshes::InputError(fmt::format("hydro.modes names {} modes; the database '{}' has {} beyond the 6 rigid ones "
+                                         "and the substructure {} DOFs beyond them ({})",
+                                         names.size(), db.prefix.string(), n - 6, dofs.size() - 6,
+                                         fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
+  }
+  Eigen::VectorXi order(n);  // DOF k is database mode order(k)
+  for (int k = 0; k < 6; ++k) order(k) = k;
+  for (int k = 6; k < n; ++k) {
+    const auto it = std::find(names.begin(), names.end(), dofs[std::size_t(k)]);
+    if (it == names.end() || std::find(it + 1, names.end(), *it) != names.end()) {
+      throw meshes::InputError(fmt::format("hydro.modes [{}] must name each of the DOFs {} once",
+                                           fmt::join(names, ", "), fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
+    }
+    order(k) = 6 + int(it - names.begin());
+  }
+  if (db.ulen != 1.0) {  // WAMIT's scaling of a generalized mode depends on how its shape was defined
+    throw meshes::InputError(fmt::format("the database '{}' has generalized modes and ULEN {:g}; tdsim reads "
+                                         "generalized modes from WAMIT output without a sidecar with ULEN = 1 only",
+                                         db.prefix.string(), db.ulen));
+  }
+  for (int k = 6; k < n; ++k) db.modes[std::size_t(k)] = {dofs[std::size_t(k)], rotation[std::size_t(k)]};
+  const auto permute = [&](const auto& m) { return m(order, order).eval(); };
+  for (auto& a : db.added_mass) a = permute(a);
+  for (auto& b : db.damping) b = permute(b);
+  if (db.added_mass_zero) db.added_mass_zero = permute(*db.added_mass_zero);
+  db.added_mass_infinite = permute(db.added_mass_infinite);
+  db.hydrostatic_stiffness = permute(db.hydrostatic_stiffness);
+  for (auto& x : db.excitation) x = x(order, Eigen::indexing::all).eval();
 }
 
 /// The state-space fit of K, or an InputError that says what to change when no realisation meets
@@ -307,6 +362,7 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
                                  waves_->record_mean()));
   }
   database_ = read_wamit(config.hydro.database, config.substructure.water, config.hydro.ulen);
+  notes_.insert(notes_.end(), database_.notes.begin(), database_.notes.end());
   if (!waves_->still()) {
     if (!database_.has_excitation()) {
       throw meshes::InputError(fmt::format("{}: the database '{}' has no exciting forces (no .3 file); waves need "
@@ -317,12 +373,22 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
   }
   dof_names_ = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
-  if (config.hydro.approach == Hydro::Approach::Multibody) {
-    try {
+  try {
+    if (config.hydro.approach == Hydro::Approach::Multibody) {
+      if (!config.hydro.bodies.empty()) database_ = label_wamit_bodies(database_, config.substructure, config.hydro.bodies);
       database_ = reduce_multibody(database_, config.substructure, structure_.modes());
-    } catch (const meshes::InputError& e) {
-      throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
+    } else if (!database_.has_sidecar && database_.mode_count() > 6) {
+      std::vector<bool> rotation;
+      for (int k = 0; k < n; ++k) rotation.push_back(dof_is_rotation(k));
+      name_generalized_modes(database_, config.hydro.modes, dof_names_, rotation);
+    } else if (!config.hydro.modes.empty()) {
+      throw meshes::InputError(fmt::format("hydro.modes names the modes of WAMIT output without a sidecar; the database "
+                                           "'{}' has {}",
+                                           config.hydro.database.string(),
+                                           database_.has_sidecar ? "a sidecar naming them" : "only 6 rigid modes"));
     }
+  } catch (const meshes::InputError& e) {
+    throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
   }
   const double depth = config.substructure.water.depth;
   if (database_.has_sidecar && database_.depth != depth && !(std::isinf(depth) && std::isinf(database_.depth))) {
@@ -370,7 +436,7 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
 
   if (!waves_->still()) models_.push_back(std::make_unique<WaveExcitation>(*waves_, database_));
   Eigen::VectorXd f0 =
-      database_.static_buoyancy.size() == n ? database_.static_buoyancy : rigid_static_buoyancy(config, n, notes_);
+      database_.static_buoyancy.size() == n ? database_.static_buoyancy : rigid_static_buoyancy(config, database_, n, notes_);
   models_.push_back(std::make_unique<Hydrostatics>(f0, database_.hydrostatic_stiffness));
 
   switch (config.hydro.radiation) {

@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <numbers>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -224,6 +225,12 @@ WamitOut read_wamit_out(const std::filesystem::path& path) {
   // not say whose they are (that is in the .cfg's NEWMDS(k)).
   if (out.bodies.size() == 1) out.bodies.front().modes = std::max(6, out.highest_mode_index);
   return out;
+}
+
+Eigen::Vector3d body_to_global(const WamitOutBody& body, const Eigen::Vector3d& point) {
+  const double phi = body.heading_deg * std::numbers::pi / 180.0;
+  return body.origin + Eigen::Vector3d(std::cos(phi) * point.x() - std::sin(phi) * point.y(),
+                                       std::sin(phi) * point.x() + std::cos(phi) * point.y(), point.z());
 }
 
 }  // namespace tdsim

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -255,6 +256,67 @@ TEST_F(Multibody, PtoPowerIsTheDampersMeanDissipation) {
   // And the amplitude is the linear model's (both routes are linear here).
   const tdsim::System mb(model("multibody"));
   EXPECT_NEAR(amplitude, std::abs(tdsim::response_amplitude(mb, omega)[6]), 0.01 * amplitude);
+}
+
+namespace {
+
+/// The database's files without the sidecar, as WAMIT output comes; `swap` exchanges bodies 1 and 2
+/// (modes 1–6 and 7–12) in every index column, as a WAMIT run listing the bodies the other way round.
+std::filesystem::path bare_copy(const std::filesystem::path& prefix, const std::string& name, bool swap = false) {
+  const auto dir = test::scratch_dir("tdsim-multibody-" + name);
+  const std::map<std::string, std::vector<int>> index_columns = {{".1", {1, 2}}, {".3", {2}}, {".hst", {0, 1}}};
+  for (const auto& [ext, columns] : index_columns) {
+    std::ifstream in(prefix.string() + ext);
+    std::ofstream out(dir / (prefix.filename().string() + ext));
+    out << " WAMIT Numeric Output -- Filename  " << prefix.filename().string() << ext << "\n";  // NUMHDR = 1
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::vector<std::string> fields{std::istream_iterator<std::string>(words), {}};
+      for (int c : columns) {
+        const int mode = std::stoi(fields[std::size_t(c)]);
+        if (swap) fields[std::size_t(c)] = std::to_string(mode <= 6 ? mode + 6 : mode - 6);
+      }
+      out << fmt::format("{}\n", fmt::join(fields, " "));
+    }
+  }
+  return dir / prefix.filename();
+}
+
+}  // namespace
+
+// WAMIT-format output without our sidecar, as other tools deliver it (with a NUMHDR header line):
+// two bodies named by hydro.bodies — in either WAMIT order — and the generalized mode named by
+// hydro.modes give the linear model of the sidecar routes; without those names a 12- or 7-mode
+// database is refused, never matched to the DOFs by its count.
+TEST_F(Multibody, WamitOutputWithoutSidecarNeedsItsBodiesAndModesNamed) {
+  const auto message = [](const tdsim::ModelConfig& c) {
+    try {
+      tdsim::System s(c);
+    } catch (const meshes::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const tdsim::System gen(model("generalized"));
+  const auto multibody = bare_copy(dir_ / "db/multibody", "plain"), swapped = bare_copy(dir_ / "db/multibody", "swapped", true);
+  const auto generalized = bare_copy(dir_ / "db/generalized", "generalized");
+  const tdsim::System plain(model("multibody", {"hydro.database=" + multibody.string(), "hydro.bodies=[platform, wec]"}));
+  const tdsim::System reversed(model("multibody", {"hydro.database=" + swapped.string(), "hydro.bodies=[wec, platform]"}));
+  const tdsim::System named(model("generalized", {"hydro.database=" + generalized.string(), "hydro.modes=[wec_ry]"}));
+  for (const double period : {5.0, 8.0, 12.0, 20.0}) {
+    const double omega = 2 * std::numbers::pi / period;
+    const Eigen::VectorXcd expected = tdsim::response_amplitude(gen, omega);
+    for (const tdsim::System* s : {&plain, &reversed, &named}) {
+      EXPECT_LT((tdsim::response_amplitude(*s, omega) - expected).norm(), 1e-4 * expected.norm()) << period;
+    }
+  }
+  EXPECT_NE(message(model("generalized", {"hydro.database=" + multibody.string()})).find("no sidecar to name them"),
+            std::string::npos);
+  EXPECT_NE(message(model("generalized", {"hydro.database=" + generalized.string()})).find("hydro.modes"),
+            std::string::npos);
+  EXPECT_NE(message(model("multibody", {"hydro.database=" + multibody.string(), "hydro.bodies=[platform, float]"}))
+                .find("'float' is not a component"),
+            std::string::npos);
 }
 
 TEST_F(Multibody, RefusesDatabasesThatAreNotPerComponentRigid) {

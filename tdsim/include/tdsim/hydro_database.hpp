@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "meshes/substructure.hpp"
+#include "tdsim/wamit_out.hpp"
 
 namespace tdsim {
 
@@ -43,6 +44,8 @@ struct HydroDatabase {
     Eigen::Vector3d cob;  ///< m
   };
   std::vector<ComponentBuoyancy> components;  ///< from the sidecar, else empty
+  std::optional<WamitOut> out;                ///< <prefix>.out, when present beside the numeric files
+  std::vector<std::string> notes;             ///< what the reader reconciled (a .out that disagrees)
 
   int mode_count() const { return static_cast<int>(modes.size()); }
   /// False without a .3 file: the database serves still water only.
@@ -77,7 +80,8 @@ struct HydroDatabase {
 
 /// Reads <prefix>.1, .hst and, when present, .3 (+ <prefix>.yaml, bemgen's sidecar) and
 /// redimensionalises with the water's density and gravity (WAMIT rule: README, bemgen "Outputs"; ULEN
-/// `ulen` when given, else the sidecar's, else 1). Text lines before a file's first numbers (WAMIT's
+/// `ulen` when given, else the sidecar's, else the .out's, else 1). A <prefix>.out beside them is
+/// read (wamit_out.hpp); where it disagrees with `water` or `ulen` those win, with a note. Text lines before a file's first numbers (WAMIT's
 /// NUMHDR header) are skipped. Errors (meshes::InputError / IoError): a missing .1 or .hst,
 /// unparsable line (file:line and what was expected), NaN/Inf, a mode index beyond the others,
 /// inconsistent frequencies between .1 and .3, sidecar ρ/g (or ULEN, when given) that disagree.

@@ -59,6 +59,8 @@ struct Hydro {
   std::optional<Eigen::Vector3d> cob;      ///< m
   std::optional<double> ulen;              ///< m, WAMIT's length scale (default: the sidecar's, else 1)
   bool allow_not_dissipative = false;      ///< run on a state-space fit the correction left not dissipative
+  std::vector<std::string> bodies;  ///< multibody WAMIT output: the component of each WAMIT body, in its order
+  std::vector<std::string> modes;   ///< generalized WAMIT output: the DOF of each mode 7…, in its order
   std::string where;
 };
 

@@ -25,6 +25,16 @@
 
 namespace tdsim {
 
+/// Real WAMIT multi-body output (no sidecar; NBODY bodies of 6 rigid modes, each about its own
+/// origin XBODY) as a per-component-rigid database: `bodies` names the substructure component of each
+/// WAMIT body in WAMIT's order; the blocks are put in the substructure's order and named, and each
+/// component's volume and centre of buoyancy come from the .out when it gives them, else from the
+/// substructure's geometry (its static buoyancy ρgV at that centre). InputError when the counts
+/// differ, a name is unknown or repeated, or a .out body's origin is not its component's reference
+/// point (the platform's reference_point, a WEC's position) with the global axes.
+HydroDatabase label_wamit_bodies(const HydroDatabase& wamit, const meshes::Substructure& substructure,
+                                const std::vector<std::string>& bodies);
+
 /// T = [T_0; T_1; …], (6 N_c) × (6 + N_gen).
 Eigen::MatrixXd stacked_kinematic_map(const meshes::Substructure& substructure,
                                       const std::vector<shapefn::GeneralizedMode>& modes);

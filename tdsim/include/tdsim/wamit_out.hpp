@@ -53,6 +53,9 @@ struct WamitOut {
   int line_of_ulen = 0, line_of_gravity = 0, line_of_depth = 0, line_of_density = 0;  ///< 0: absent
 };
 
+/// A point given in a body's coordinates (a centre of buoyancy) in global ones: origin + Rz(PHIBODY) p.
+Eigen::Vector3d body_to_global(const WamitOutBody& body, const Eigen::Vector3d& point);
+
 /// Reads a WAMIT .out file. A header without gravity, ULEN or depth leaves those empty; a line this
 /// reader recognises whose number does not parse, is not finite, or is not positive where it must be
 /// (gravity, ULEN, depth, density) is a meshes::InputError "file:line: expected ...", and so are a second
