@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "meshes/error.hpp"
 
@@ -100,15 +101,42 @@ Eigen::Matrix<double, 6, 6> rigid_mass_matrix(const meshes::MassProperties& mass
   return m;
 }
 
+void require_body_masses(const meshes::Substructure& s) {
+  const auto has_mass = [](const meshes::Component& c) { return c.mass.has_value(); };
+  if (std::none_of(s.components.begin(), s.components.end(), has_mass)) {
+    throw meshes::InputError(
+        fmt::format("{}: no component has mass, cog and inertia; give them to the platform "
+                    "(or to a component without a joint) and to every WEC",
+                    s.file.string()));
+  }
+  std::vector<std::string> platform_body;
+  bool platform_has_mass = false;
+  for (const auto& component : s.components) {
+    if (!component.joint) {
+      platform_body.push_back(fmt::format("'{}'", component.name));
+      platform_has_mass = platform_has_mass || has_mass(component);
+    } else if (!has_mass(component)) {
+      throw meshes::InputError(
+          fmt::format("{}: component '{}' is on its own joint and has no mass, cog and inertia: its "
+                      "generalized modes would have zero inertia",
+                      component.where, component.name));
+    }
+  }
+  if (!platform_has_mass) {
+    throw meshes::InputError(
+        fmt::format("{}: the platform's rigid body ({}: the platform and the components "
+                    "without a joint) has no mass; give one of them mass, cog and inertia",
+                    s.components.front().where, fmt::join(platform_body, ", ")));
+  }
+}
+
 Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& s, const std::vector<GeneralizedMode>& modes) {
+  require_body_masses(s);
   const int n = 6 + static_cast<int>(modes.size());
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
   for (int c = 0; c < static_cast<int>(s.components.size()); ++c) {
     const auto& component = s.components[c];
-    if (!component.mass) {
-      throw meshes::InputError(fmt::format("{}: component '{}' needs mass, cog and inertia for the mass matrix",
-                                           component.where, component.name));
-    }
+    if (!component.mass) continue;
     const Eigen::MatrixXd t = kinematic_map(s, modes, c);
     m += t.transpose() * rigid_mass_matrix(*component.mass, component_reference(s, c)) * t;
   }

@@ -1,12 +1,8 @@
 #include "tdsim/structure.hpp"
 
-#include <fmt/format.h>
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
-
-#include "meshes/error.hpp"
 
 namespace tdsim {
 
@@ -36,32 +32,40 @@ Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
   return Eigen::Matrix3d::Identity() + c.c1 * s + c.c2 * s * s;
 }
 
+namespace {
+
+/// Two rigid bodies fixed together: the total mass, its cog and the inertia about it (parallel axes).
+meshes::MassProperties combined(const meshes::MassProperties& a, const meshes::MassProperties& b) {
+  meshes::MassProperties sum;
+  sum.mass = a.mass + b.mass;
+  sum.cog = (a.mass * a.cog + b.mass * b.cog) / sum.mass;
+  for (const auto* p : {&a, &b}) {
+    const Eigen::Vector3d d = p->cog - sum.cog;
+    sum.inertia += p->inertia + p->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  return sum;
+}
+
+}  // namespace
+
 Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments)
     : substructure_(substructure), modes_(shapefn::joint_modes(substructure)) {
   n_ = 6 + static_cast<int>(modes_.size());
+  shapefn::require_body_masses(substructure);
+  // The components without a joint and the attachments move with the platform: one rigid body with
+  // it (fewer Jacobians per step); every WEC is a body of its own.
+  Body platform{substructure.components.front().name, 0, {}};
   for (int c = 0; c < static_cast<int>(substructure.components.size()); ++c) {
     const auto& comp = substructure.components[c];
-    if (!comp.mass) {
-      throw meshes::InputError(
-          fmt::format("{}: component '{}' has no mass properties; tdsim needs the mass, cog "
-                      "and inertia of every component",
-                      comp.where, comp.name));
+    if (!comp.mass) continue;
+    if (comp.joint) {
+      bodies_.push_back({comp.name, c, *comp.mass});
+    } else {
+      platform.mass = combined(platform.mass, *comp.mass);
     }
-    bodies_.push_back({comp.name, c, *comp.mass});
   }
-  // The attachments move with the platform: one rigid body with it (fewer Jacobians per step).
-  auto& platform = bodies_.front().mass;
-  for (const auto& a : attachments) {
-    const double total = platform.mass + a.mass.mass;
-    const Eigen::Vector3d cog = (platform.mass * platform.cog + a.mass.mass * a.mass.cog) / total;
-    const auto shifted = [&cog](const meshes::MassProperties& p) {  // parallel-axis theorem
-      const Eigen::Vector3d d = p.cog - cog;
-      return Eigen::Matrix3d(p.inertia + p.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
-    };
-    platform.inertia = shifted(platform) + shifted(a.mass);
-    platform.mass = total;
-    platform.cog = cog;
-  }
+  for (const auto& a : attachments) platform.mass = combined(platform.mass, a.mass);
+  bodies_.insert(bodies_.begin(), platform);
 }
 
 Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include "../meshes/helpers.hpp"
+#include "meshes/error.hpp"
 #include "shapefn/kinematics.hpp"
 #include "tdsim/structure.hpp"
 
@@ -125,4 +126,84 @@ TEST(Structure, BiasAccelerationIsTheRateOfTheJacobian) {
     EXPECT_LT((structure.bias_acceleration(component, q, v, x) - difference).norm(), 1e-7 * difference.norm())
         << component;
   }
+}
+
+namespace {
+
+const std::string hull_mass =
+    "    mass: 4.0e6\n    cog: [6, 0, -15]\n    inertia: [2.0e9, 2.5e9, 1.0e9, 0, 1.0e8, 0]\n";
+const std::string column_mass = "    mass: 1.0e6\n    cog: [30, 0, -10]\n    inertia: [3.0e8, 3.0e8, 5.0e7, 0, 0, 0]\n";
+const std::string float_mass =
+    "    mass: 180000\n    cog: [50, 0, -1.5]\n    inertia: [4.87e7, 4.87e7, 3.0e6, 0, 0, 0]\n";
+
+// A one-body semi-submersible: a hull, a column fixed to it (no joint; left out when `column` is
+// false) and the WindWEC float hinged on the column, with the mass properties given as YAML lines.
+meshes::Substructure semisub(const std::string& hull, const std::string& column, const std::string& wec,
+                             bool with_column = true) {
+  return test::substructure_from(
+      "name: semisub\nwater: {depth: 200}\ncomponents:\n"
+      "  - name: hull\n    geometry: {type: cylinder, radius: 6, z_top: 10, z_bottom: -20}\n    panel_size: 2\n" +
+      hull +
+      (with_column ? "  - name: column\n    geometry: {type: cylinder, radius: 4, z_top: 10, z_bottom: -15}\n"
+                     "    position: [30, 0, 0]\n    panel_size: 2\n" +
+                         column
+                   : "") +
+      "  - name: wec\n    geometry: {type: frustum, r_top: 5.04, r_bottom: 4.904, z_top: 1.0, z_bottom: -2.375}\n"
+      "    position: [50, 0, 0]\n    panel_size: 0.6\n" +
+      wec + "    joint: {type: hinge, point: [34, 0, 2.0], axis: [0, 1, 0]}\n");
+}
+
+std::string refusal(const meshes::Substructure& s) {
+  try {
+    const tdsim::Structure structure(s, {rna()});
+  } catch (const meshes::InputError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+}  // namespace
+
+// A massless component of the platform's body is geometry only: the mass matrix (at rest and far
+// from it) is the one with its body's mass on any one component, or without the component at all,
+// and at rest shapefn's, which sums the components one by one where tdsim merges the platform's body.
+TEST(Structure, MasslessComponentOfThePlatformsBodyIsGeometryOnly) {
+  const auto q0 = Eigen::VectorXd::Zero(7);
+  const auto [q, v] = large_offset_state();
+  const auto matrices = [&](const meshes::Substructure& s) {
+    const tdsim::Structure structure(s, {rna()});
+    return std::pair{structure.mass_matrix(q0), structure.mass_matrix(q)};
+  };
+  const auto [rest, moved] = matrices(semisub(hull_mass, "", float_mass, false));
+  for (const auto& s : {semisub(hull_mass, "", float_mass), semisub("", hull_mass, float_mass)}) {
+    const auto [m0, m] = matrices(s);
+    EXPECT_LT((m0 - rest).norm(), 1e-12 * rest.norm());
+    EXPECT_LT((m - moved).norm(), 1e-12 * moved.norm());
+    Eigen::MatrixXd expected = shapefn::substructure_mass_matrix(s, shapefn::joint_modes(s));
+    expected.topLeftCorner<6, 6>() += shapefn::rigid_mass_matrix(rna().mass, s.reference_point);
+    EXPECT_LT((m0 - expected).norm(), 1e-12 * expected.norm());
+  }
+  const auto both = semisub(hull_mass, column_mass, float_mass);
+  Eigen::MatrixXd expected = shapefn::substructure_mass_matrix(both, shapefn::joint_modes(both));
+  expected.topLeftCorner<6, 6>() += shapefn::rigid_mass_matrix(rna().mass, both.reference_point);
+  EXPECT_LT((matrices(both).first - expected).norm(), 1e-12 * expected.norm());
+}
+
+// Without mass a WEC's mode has no inertia, and a platform's body without mass none in its six DOFs
+// that the WECs do not give: one sentence each.
+TEST(Structure, RefusesABodyWithoutMass) {
+  const auto wec = refusal(semisub(hull_mass, "", ""));
+  EXPECT_NE(wec.find("test.yaml:"), std::string::npos) << wec;
+  EXPECT_NE(wec.find("component 'wec' is on its own joint and has no mass, cog and inertia: its generalized modes "
+                     "would have zero inertia"),
+            std::string::npos)
+      << wec;
+  const auto platform = refusal(semisub("", "", float_mass));
+  EXPECT_NE(platform.find("the platform's rigid body ('hull', 'column': the platform and the components without a "
+                          "joint) has no mass"),
+            std::string::npos)
+      << platform;
+  const auto none = refusal(semisub("", "", ""));
+  EXPECT_NE(none.find("test.yaml: no component has mass, cog and inertia"), std::string::npos) << none;
+  for (const auto& message : {wec, platform, none}) EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }

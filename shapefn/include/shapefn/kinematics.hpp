@@ -39,8 +39,12 @@ Eigen::MatrixXd kinematic_map(const meshes::Substructure& substructure, const st
 /// Rigid-body mass matrix about `reference` (translation of the reference point, then rotation).
 Eigen::Matrix<double, 6, 6> rigid_mass_matrix(const meshes::MassProperties& mass, const Eigen::Vector3d& reference);
 
-/// M_sub = Σ_c T_cᵀ M_c T_c, (6 + N_gen)², about the substructure's reference point; every
-/// component needs mass properties.
+/// Fails (InputError) unless every rigid body has mass: each WEC (a component on its own joint, whose
+/// modes would otherwise have no inertia) and the platform's body (the platform and every component
+/// without a joint, which moves with it). A component without mass, cog and inertia has mass 0.
+void require_body_masses(const meshes::Substructure& substructure);
+
+/// M_sub = Σ_c T_cᵀ M_c T_c, (6 + N_gen)², about the substructure's reference point (require_body_masses).
 Eigen::MatrixXd substructure_mass_matrix(const meshes::Substructure& substructure,
                                          const std::vector<GeneralizedMode>& modes);
 

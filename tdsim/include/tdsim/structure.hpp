@@ -1,8 +1,9 @@
 // The structure: one tree of rigid bodies (DESIGN §4.3, paper eq. 17) — the platform as a free-floating
 // base with large rotations, every WEC on its joint (hinge, slider, ball, free; shapefn's modes), and
-// the attachments fixed to the platform. Coordinates are shapefn's (`moved_point`): q = [translation of
-// the platform reference point (m), its rotation vector (rad), the joint coordinates (m, rad)], so at
-// q = 0 the mass matrix is shapefn's M_sub (plus the attachments) and the linearised gravity is its K_g.
+// the components without a joint and the attachments fixed to the platform. Coordinates are shapefn's
+// (`moved_point`): q = [translation of the platform reference point (m), its rotation vector (rad),
+// the joint coordinates (m, rad)], so at q = 0 the mass matrix is shapefn's M_sub (plus the
+// attachments) and the linearised gravity is its K_g.
 // Newton–Euler for every body projected on the DOFs through its velocity Jacobian J_b(q):
 //   M(q) q̈ = Q − Σ_b J_bᵀ [m_b J̇_b,v q̇ ; I_b J̇_b,ω q̇ + ω_b × I_b ω_b] + Q_gravity,  M = Σ J_bᵀ diag(m, I) J_b,
 // which holds the gyroscopic and centripetal terms. SI units.
@@ -22,6 +23,7 @@ using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< rows: velocity 
 
 class Structure {
  public:
+  /// InputError unless every WEC and the platform's body have mass (shapefn::require_body_masses).
   Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments);
 
   int dof_count() const { return n_; }
