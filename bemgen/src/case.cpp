@@ -49,11 +49,16 @@ std::vector<double> parse_frequencies(const meshes::ConfigNode& node) {
 
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const auto root = meshes::ConfigNode::load_file_with_overrides(path, overrides);
-  root.allow_only({"substructure", "mesh", "modes", "frequencies", "include_limits", "headings_deg",
+  root.allow_only({"substructure", "water", "mesh", "modes", "frequencies", "include_limits", "headings_deg",
                    "irregular_frequencies", "reference_length", "output"});
   Case c;
   c.file = path;
   c.substructure = meshes::load_substructure(root.path("substructure"));
+  // One substructure file, several cases: the case's depth replaces the substructure's.
+  if (const auto water = root.optional_child("water")) {
+    water->allow_only({"depth"});
+    c.substructure.water.depth = meshes::parse_water_depth(water->child("depth"));
+  }
   c.mesh_path = root.path("mesh");
   if (!std::filesystem::exists(meshes::tags_path(c.mesh_path))) {
     root.child("mesh").fail(

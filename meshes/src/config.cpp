@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "meshes/error.hpp"
 
@@ -48,29 +49,65 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
 ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& path,
                                                 const std::vector<std::string>& overrides) {
   ConfigNode root = load_file(path);
+  std::vector<std::pair<std::string, YAML::Node>> assignments;  // dotted key, value
   for (const auto& assignment : overrides) {
     const auto equals = assignment.find('=');
     if (equals == std::string::npos || equals == 0) {
       throw InputError(fmt::format("--set expects key=value (e.g. reference_length=2), got '{}'", assignment));
     }
-    YAML::Node value;
     try {
-      value = YAML::Load(assignment.substr(equals + 1));
+      assignments.emplace_back(assignment.substr(0, equals), YAML::Load(assignment.substr(equals + 1)));
     } catch (const YAML::Exception& e) {
       throw InputError(fmt::format("--set {}: invalid YAML value: {}", assignment, e.msg));
     }
-    // Walk (and create) the nested maps of a dotted key.
-    std::vector<YAML::Node> chain{root.node_};
-    std::string key = assignment.substr(0, equals);
+  }
+  // The keys given by --set inside the map at `prefix` (a dotted key ending in '.').
+  const auto set_inside = [&](const std::string& prefix) {
+    std::vector<std::string> keys;
+    for (const auto& [key, value] : assignments) {
+      if (key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0) {
+        keys.push_back(key.substr(prefix.size(), key.find('.', prefix.size()) - prefix.size()));
+      }
+    }
+    return keys;
+  };
+  for (std::size_t i = 0; i < assignments.size(); ++i) {
+    const auto& [key, value] = assignments[i];
+    // Walk (and create) the nested maps of the dotted key.
+    YAML::Node map = root.node_;
+    std::string walked;
     std::size_t start = 0;
     while (true) {
       const auto dot = key.find('.', start);
       const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      if (map.IsScalar() || map.IsSequence()) {
+        const ConfigNode at(map, root.source_, walked);
+        throw InputError(fmt::format("--set {}: {} is {}, not a map, so it has no key '{}'{}", overrides[i], at.where(),
+                                     describe(map), part,
+                                     map.IsScalar() ? fmt::format("; --set changes the keys of {}, not those of "
+                                                                  "the files it names",
+                                                                  path.filename().string())
+                                                    : ""));
+      }
       if (dot == std::string::npos) {
-        chain.back()[part] = value;
+        // A new `type` makes the map another kind: its other keys belong to the old one.
+        const YAML::Node old_type = std::as_const(map)["type"];
+        const bool retyped = part == "type" && old_type &&
+                             !(old_type.IsScalar() && value.IsScalar() && old_type.Scalar() == value.Scalar());
+        if (retyped) {
+          const auto kept = set_inside(walked.empty() ? "" : walked + ".");
+          std::vector<std::string> dropped;
+          for (const auto& entry : map) {
+            const auto name = entry.first.as<std::string>();
+            if (std::find(kept.begin(), kept.end(), name) == kept.end()) dropped.push_back(name);
+          }
+          for (const auto& name : dropped) map.remove(name);
+        }
+        map[part] = value;
         break;
       }
-      chain.push_back(chain.back()[part]);
+      map.reset(map[part]);
+      walked = join_key(walked, part);
       start = dot + 1;
     }
   }

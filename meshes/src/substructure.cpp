@@ -202,9 +202,7 @@ Substructure parse_substructure(const ConfigNode& root) {
   s.name = root.string("name");
   const auto water = root.child("water");
   water.allow_only({"depth", "density", "gravity"});
-  s.water.depth = water.number("depth");
-  if (!(s.water.depth > 0.0))
-    water.child("depth").fail(fmt::format("expected a positive depth or inf, got {}", s.water.depth));
+  s.water.depth = parse_water_depth(water.child("depth"));
   s.water.density = water.has("density") ? water.positive("density") : s.water.density;
   s.water.gravity = water.has("gravity") ? water.positive("gravity") : s.water.gravity;
   s.reference_point = root.vector3_or("reference_point", Eigen::Vector3d::Zero());
@@ -233,6 +231,12 @@ Substructure parse_substructure(const ConfigNode& root) {
     s.components.push_back(std::move(c));
   }
   return s;
+}
+
+double parse_water_depth(const ConfigNode& node) {
+  const double depth = node.as_number();
+  if (!(depth > 0.0)) node.fail(fmt::format("expected a positive depth or inf, got {}", depth));
+  return depth;
 }
 
 Substructure load_substructure(const std::filesystem::path& path) {

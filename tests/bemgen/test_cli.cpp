@@ -80,6 +80,19 @@ TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
   EXPECT_NE(yaml.find("finite depth, h = 5 m"), std::string::npos) << yaml;
 }
 
+// One substructure file (deep water here) for several depths: the case's water.depth reaches the
+// solver (finite depth: ω = ∞ but no ω = 0) and the sidecar.
+TEST_F(BemgenCli, TheCaseSetsTheWaterDepth) {
+  std::filesystem::create_directories(dir_ / "out");
+  const auto r = run("bemgen", write_case("water: {depth: 5}\n") + " --set frequencies.omega=[1.0]");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("[2/2] omega = 1 rad/s"), std::string::npos) << r.err;
+  std::ifstream sidecar(dir_ / "out/ball.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(sidecar)), {});
+  EXPECT_NE(yaml.find("depth: 5"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("finite depth, h = 5 m"), std::string::npos) << yaml;
+}
+
 TEST_F(BemgenCli, BadInputIsOneSentence) {
   std::filesystem::create_directories(dir_ / "out");
   // A mesh with its normals into the body, and one reaching above the waterline.
@@ -97,6 +110,8 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
       {"modes: other.modes\n", "has 3 panels but the mesh has"},
       {"irregular_frequencies: skirt\n", "expected lid or none, got 'skirt'"},
       {"colour: blue\n", "unknown key 'colour'"},
+      {"water: {depth: 0}\n", "bad.yaml:6: water.depth: expected a positive depth or inf, got 0"},
+      {"water: {density: 1000}\n", "unknown key 'density' (expected one of: depth)"},
   };
   for (const auto& [extra, expected] : cases) {
     // A key given twice is a YAML error; replace the defaults instead of repeating them.
@@ -125,6 +140,15 @@ TEST_F(BemgenCli, BadInputIsOneSentence) {
   EXPECT_NE(shallow.err.find("reaches below the seabed"), std::string::npos) << shallow.err;
   EXPECT_NE(shallow.err.find("bad.yaml:2: mesh"), std::string::npos) << shallow.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
+  // --set cannot reach into the substructure file the case names.
+  const auto into_path = run("bemgen", write_case("") + " --set substructure.water.depth=320");
+  EXPECT_EQ(into_path.status, 1) << into_path.err;
+  EXPECT_NE(into_path.err.find("bemgen: error: --set substructure.water.depth=320: "), std::string::npos)
+      << into_path.err;
+  EXPECT_NE(into_path.err.find("case.yaml:1: substructure is 's.yaml', not a map, so it has no key 'water'"),
+            std::string::npos)
+      << into_path.err;
+  EXPECT_EQ(std::count(into_path.err.begin(), into_path.err.end(), '\n'), 1) << into_path.err;
 }
 
 template <typename Matrix>

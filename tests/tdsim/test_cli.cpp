@@ -81,6 +81,20 @@ TEST(TdsimCli, StaticOffsetsBalanceTheMooringForce) {
   EXPECT_NEAR(json_number(r.out, "heave"), expected, 0.01 * std::abs(expected) + 1e-3);
 }
 
+// --set waves.type=… on the JONSWAP model: the JONSWAP keys go, those given by --set stay.
+TEST(TdsimCli, SetTypeReplacesTheWaveModel) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-waves");
+  std::ofstream(dir / "rec.txt") << "0 0\n1 0.1\n";
+  const std::string jonswap = (test::source_dir() / "examples/oc3/jonswap.yaml").string() +
+                              " --set hydro.database=" + (test::shared_data() / "oc3/Spar").string() + " --quiet ";
+  for (const std::string& waves : {std::string("--set waves.type=still"),
+                                   "--set waves.type=elevation --set waves.file=" + (dir / "rec.txt").string()}) {
+    const auto r = test::run_tool("tdsim", "static " + jonswap + waves);
+    EXPECT_EQ(r.status, 0) << waves << "\n" << r.err;
+  }
+}
+
 TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   const auto dir = test::scratch_dir("tdsim-cli-bad");
   const auto expect = [&](const std::string& arguments, const std::string& words) {
@@ -93,6 +107,10 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   expect("run " + oc3_arguments(dir, "--set hydro.colour=red"), "unknown key 'colour'");
   // Refused before the database is read (so also when ../shared is absent): 67 responses of 600 s.
   expect("run " + oc3_arguments(dir, "--set waves.memory_limit_mb=1"), "above waves.memory_limit_mb = 1;");
+  // A new wave type drops the old type's keys (height, period): what the new one lacks is named.
+  expect("run " + oc3_arguments(dir, "--set waves.type=elevation"), "waves: missing key 'file'");
+  expect("run " + oc3_arguments(dir, "--set substructure.water.depth=320"),
+         "regular.yaml:7: substructure is 'substructure.yaml', not a map, so it has no key 'water'");
   if (test::shared_data().empty()) return;  // the rest needs the database
   expect("run " + oc3_arguments(dir, "--set pto=[{dof:\\ wec_ry,\\ damping:\\ 1.0}]"), "unknown DOF 'wec_ry'");
   expect("run " + oc3_arguments(dir, "--set \"hydro.additional_damping={surge: 1.0, surge-surge: 2.0}\""),

@@ -1,6 +1,7 @@
 // The bemgen case file (YAML): what to solve and where to write it. Paths are relative to the file.
 //
 //   substructure: substructure.yaml     # water, components, reference point
+//   water: {depth: 320}                 # m or inf: replaces the substructure's water.depth
 //   mesh: windwec.gdf                   # .tags beside it
 //   modes: rigid                        # rigid | per-component-rigid | <file>.modes
 //   frequencies: {omega: {start: 0.05, stop: 3.0, step: 0.05}}   # or {omega: [..]} or {period: [..]}

@@ -20,6 +20,8 @@ class ConfigNode {
   /// Parses `path`; a missing file or a YAML syntax error is an IoError / InputError.
   static ConfigNode load_file(const std::filesystem::path& path);
   /// Parses `path` and then applies `key.path=value` overrides (values are YAML) before validation.
+  /// An override that changes a map's `type` drops the map's other keys but those given by overrides;
+  /// a key path through a scalar or a list is an InputError.
   static ConfigNode load_file_with_overrides(const std::filesystem::path& path,
                                              const std::vector<std::string>& overrides);
   /// Parses YAML text (for `--set key=value` overrides and tests); `origin` names it in errors.

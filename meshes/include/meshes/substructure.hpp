@@ -91,5 +91,7 @@ struct Substructure {
 /// Reads and validates a substructure file; every problem is an InputError naming file, line, key.
 Substructure load_substructure(const std::filesystem::path& path);
 Substructure parse_substructure(const ConfigNode& root);
+/// A water depth: a number > 0 (m) or inf for deep water.
+double parse_water_depth(const ConfigNode& depth);
 
 }  // namespace meshes
