@@ -201,6 +201,32 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
   return 0;
 }
 
+/// The periods of `rao`, in either order with the model: CLI11 gives --periods every word up to the
+/// next option, so the model's too when it follows them; it is the last word and not a number.
+std::vector<double> rao_periods(std::vector<std::string> words, std::string& model) {
+  const auto number = [](const std::string& word, double& value) {
+    try {
+      std::size_t used = 0;
+      value = std::stod(word, &used);
+      return used == word.size();
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  double value = 0.0;
+  if (model.empty() && !words.empty() && !number(words.back(), value)) {
+    model = words.back();
+    words.pop_back();
+  }
+  if (model.empty()) throw CLI::RequiredError("model");
+  std::vector<double> periods;
+  for (const auto& word : words) {
+    if (!number(word, value)) throw CLI::ConversionError(word, "--periods");
+    periods.push_back(value);
+  }
+  return periods;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -231,10 +257,15 @@ int main(int argc, char** argv) {
   add_common(eig_cmd);
   auto* rao_cmd = app.add_subcommand("rao", "frequency-domain response of the linear model");
   add_common(rao_cmd);
+  rao_cmd->get_option("model")->required(false);  // it may come among the periods (rao_periods)
+  std::vector<std::string> period_words;
+  rao_cmd->add_option("--periods", period_words, "wave periods, s: 6 10 15 20 or 6,10,15,20")
+      ->required()
+      ->delimiter(',');
   std::vector<double> periods;
-  rao_cmd->add_option("--periods", periods, "wave periods, s")->required();
   try {
     app.parse(argc, argv);
+    if (*rao_cmd) periods = rao_periods(period_words, common.model);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }

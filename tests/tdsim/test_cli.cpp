@@ -81,6 +81,27 @@ TEST(TdsimCli, StaticOffsetsBalanceTheMooringForce) {
   EXPECT_NEAR(json_number(r.out, "heave"), expected, 0.01 * std::abs(expected) + 1e-3);
 }
 
+// `rao --periods` before or after the model, with spaces or commas: the same four responses.
+TEST(TdsimCli, RaoTakesThePeriodsBeforeOrAfterTheModel) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-rao");
+  const std::string model = (test::source_dir() / "examples/oc3/regular.yaml").string();
+  const std::string options = "--set hydro.database=" + (test::shared_data() / "oc3/Spar").string() + " --json --quiet";
+  std::vector<std::string> outputs;
+  for (const auto& arguments :
+       {"rao " + model + " " + options + " --periods 6 10 15 20", "rao --periods 6 10 15 20 " + model + " " + options,
+        "rao " + options + " --periods 6 10 15 20 " + model, "rao --periods 6,10,15,20 " + model + " " + options}) {
+    const auto r = test::run_tool("tdsim", arguments);
+    ASSERT_EQ(r.status, 0) << arguments << "\n" << r.err;
+    outputs.push_back(r.out);
+  }
+  EXPECT_NE(outputs[0].find("\"period\": 20"), std::string::npos) << outputs[0];
+  for (const auto& out : outputs) EXPECT_EQ(out, outputs[0]);
+  const auto r = test::run_tool("tdsim", "rao --periods 6 ten " + model + " " + options);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("ten"), std::string::npos) << r.err;
+}
+
 // --set waves.type=… on the JONSWAP model: the JONSWAP keys go, those given by --set stay.
 TEST(TdsimCli, SetTypeReplacesTheWaveModel) {
   if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
