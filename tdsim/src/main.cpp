@@ -185,6 +185,13 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
   for (double period : periods) {
     if (!(period > 0.0)) throw meshes::InputError(fmt::format("--periods: expected periods > 0 s, got {}", period));
     const double omega = 2.0 * pi / period;
+    const auto& table = system.database().omega;
+    if (!c.quiet && (omega < table(0) || omega > table(table.size() - 1))) {
+      fmt::print(stderr,
+                 "tdsim: T = {:g} s is outside the database's periods {:.3g} … {:.3g} s: A, B and X there are "
+                 "extrapolations\n",
+                 period, 2.0 * pi / table(table.size() - 1), 2.0 * pi / table(0));
+    }
     const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega);
     j.begin_object().field("period", period).field("omega", omega);
     std::string line = fmt::format("T = {:7.3f} s:", period);

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "meshes/build.hpp"
@@ -239,9 +240,10 @@ Eigen::VectorXd rigid_static_buoyancy(const ModelConfig& c, const HydroDatabase&
   } else if (body && body->volume && body->cob) {
     volume = c.hydro.displaced_volume.value_or(*body->volume);
     cob = c.hydro.cob.value_or(body_to_global(*body, *body->cob));
-    notes.push_back(fmt::format("displaced volume {:.6g} m³ and centre of buoyancy ({:.4g}, {:.4g}, {:.4g}) m from "
-                                "{}",
-                                volume, cob.x(), cob.y(), cob.z(), db.out->path.filename().string()));
+    notes.push_back(
+        fmt::format("displaced volume {:.6g} m³ and centre of buoyancy ({:.4g}, {:.4g}, {:.4g}) m from "
+                    "{}",
+                    volume, cob.x(), cob.y(), cob.z(), db.out->path.filename().string()));
   } else {
     const auto built = meshes::build_mesh(c.substructure);
     const auto h = meshes::compute_hydrostatics(built.whole, c.substructure.reference_point);
@@ -281,14 +283,14 @@ void name_generalized_modes(HydroDatabase& db, const std::vector<std::string>& n
         "the database '{}' has {} modes and no sidecar to name them{}: for generalized modes (NEWMDS) name modes "
         "7…{} with hydro.modes (DOFs: {}); for several bodies use approach: multibody with hydro.bodies",
         db.prefix.string(), n,
-        bodies ? fmt::format(" ({} lists {} bodies)", db.out->path.filename().string(), db.out->bodies.size()) : "",
-        n, fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
+        bodies ? fmt::format(" ({} lists {} bodies)", db.out->path.filename().string(), db.out->bodies.size()) : "", n,
+        fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
   }
   if (int(names.size()) != n - 6 || int(dofs.size()) != n) {
-    throw meshes::InputError(fmt::format("hydro.modes names {} modes; the database '{}' has {} beyond the 6 rigid ones "
-                                         "and the substructure {} DOFs beyond them ({})",
-                                         names.size(), db.prefix.string(), n - 6, dofs.size() - 6,
-                                         fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
+    throw meshes::InputError(fmt::format(
+        "hydro.modes names {} modes; the database '{}' has {} beyond the 6 rigid ones "
+        "and the substructure {} DOFs beyond them ({})",
+        names.size(), db.prefix.string(), n - 6, dofs.size() - 6, fmt::join(dofs.begin() + 6, dofs.end(), ", ")));
   }
   Eigen::VectorXi order(n);  // DOF k is database mode order(k)
   for (int k = 0; k < 6; ++k) order(k) = k;
@@ -301,9 +303,10 @@ void name_generalized_modes(HydroDatabase& db, const std::vector<std::string>& n
     order(k) = 6 + int(it - names.begin());
   }
   if (db.ulen != 1.0) {  // WAMIT's scaling of a generalized mode depends on how its shape was defined
-    throw meshes::InputError(fmt::format("the database '{}' has generalized modes and ULEN {:g}; tdsim reads "
-                                         "generalized modes from WAMIT output without a sidecar with ULEN = 1 only",
-                                         db.prefix.string(), db.ulen));
+    throw meshes::InputError(
+        fmt::format("the database '{}' has generalized modes and ULEN {:g}; tdsim reads "
+                    "generalized modes from WAMIT output without a sidecar with ULEN = 1 only",
+                    db.prefix.string(), db.ulen));
   }
   for (int k = 6; k < n; ++k) db.modes[std::size_t(k)] = {dofs[std::size_t(k)], rotation[std::size_t(k)]};
   const auto permute = [&](const auto& m) { return m(order, order).eval(); };
@@ -331,10 +334,10 @@ StateSpaceRadiation fit_radiation(const Hydro& hydro, const RetardationFunctions
     throw meshes::InputError(fmt::format("{}: {}; {}", hydro.where, e.what(), advice));
   }
   if (fit.max_relative_rms_error > options.tolerance) {
-    throw meshes::InputError(fmt::format("{}: the state-space fit reproduces K(t) only within {:.3g} % RMS against "
-                                         "the tolerance {:.3g} %; {}",
-                                         hydro.where, 100.0 * fit.max_relative_rms_error, 100.0 * options.tolerance,
-                                         advice));
+    throw meshes::InputError(
+        fmt::format("{}: the state-space fit reproduces K(t) only within {:.3g} % RMS against "
+                    "the tolerance {:.3g} %; {}",
+                    hydro.where, 100.0 * fit.max_relative_rms_error, 100.0 * options.tolerance, advice));
   }
   return fit;
 }
@@ -357,17 +360,19 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
                                        config.substructure.water.gravity);
   waves_->require_memory(wave_samplings(config, n));
   if (std::abs(waves_->record_mean()) >= 1e-3) {  // a millimetre: below it, a record's round-off
-    notes_.push_back(fmt::format("the elevation record's mean level, {:.4g} m, is removed (the hydrostatics are "
-                                 "about the still-water level)",
-                                 waves_->record_mean()));
+    notes_.push_back(
+        fmt::format("the elevation record's mean level, {:.4g} m, is removed (the hydrostatics are "
+                    "about the still-water level)",
+                    waves_->record_mean()));
   }
   database_ = read_wamit(config.hydro.database, config.substructure.water, config.hydro.ulen);
   notes_.insert(notes_.end(), database_.notes.begin(), database_.notes.end());
   if (!waves_->still()) {
     if (!database_.has_excitation()) {
-      throw meshes::InputError(fmt::format("{}: the database '{}' has no exciting forces (no .3 file); waves need "
-                                           "them (static, eig, decay and still-water runs do not)",
-                                           config.hydro.where, config.hydro.database.string()));
+      throw meshes::InputError(
+          fmt::format("{}: the database '{}' has no exciting forces (no .3 file); waves need "
+                      "them (static, eig, decay and still-water runs do not)",
+                      config.hydro.where, config.hydro.database.string()));
     }
     database_.excitation_at(database_.omega(0), config.waves.heading_deg);  // a heading outside it: refused now
   }
@@ -375,17 +380,18 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
   for (const auto& m : structure_.modes()) dof_names_.push_back(m.name);
   try {
     if (config.hydro.approach == Hydro::Approach::Multibody) {
-      if (!config.hydro.bodies.empty()) database_ = label_wamit_bodies(database_, config.substructure, config.hydro.bodies);
+      if (!config.hydro.bodies.empty())
+        database_ = label_wamit_bodies(database_, config.substructure, config.hydro.bodies);
       database_ = reduce_multibody(database_, config.substructure, structure_.modes());
     } else if (!database_.has_sidecar && database_.mode_count() > 6) {
       std::vector<bool> rotation;
       for (int k = 0; k < n; ++k) rotation.push_back(dof_is_rotation(k));
       name_generalized_modes(database_, config.hydro.modes, dof_names_, rotation);
     } else if (!config.hydro.modes.empty()) {
-      throw meshes::InputError(fmt::format("hydro.modes names the modes of WAMIT output without a sidecar; the database "
-                                           "'{}' has {}",
-                                           config.hydro.database.string(),
-                                           database_.has_sidecar ? "a sidecar naming them" : "only 6 rigid modes"));
+      throw meshes::InputError(fmt::format(
+          "hydro.modes names the modes of WAMIT output without a sidecar; the database "
+          "'{}' has {}",
+          config.hydro.database.string(), database_.has_sidecar ? "a sidecar naming them" : "only 6 rigid modes"));
     }
   } catch (const meshes::InputError& e) {
     throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
@@ -435,8 +441,8 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
       1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
 
   if (!waves_->still()) models_.push_back(std::make_unique<WaveExcitation>(*waves_, database_));
-  Eigen::VectorXd f0 =
-      database_.static_buoyancy.size() == n ? database_.static_buoyancy : rigid_static_buoyancy(config, database_, n, notes_);
+  Eigen::VectorXd f0 = database_.static_buoyancy.size() == n ? database_.static_buoyancy
+                                                             : rigid_static_buoyancy(config, database_, n, notes_);
   models_.push_back(std::make_unique<Hydrostatics>(f0, database_.hydrostatic_stiffness));
 
   switch (config.hydro.radiation) {
@@ -503,6 +509,43 @@ System::System(const ModelConfig& config) : config_(config), structure_(config.s
   for (const auto& m : models_) {
     state_offsets_.push_back(state_count_);
     state_count_ += m->state_count();
+  }
+  note_table_range();
+}
+
+void System::note_table_range() {
+  // Outside the table A, B and X are extrapolations (held, to A(0) and B(0) = 0, a tail, zero): say
+  // when the model's slowest mode or the sea's energy lies there.
+  const double first = database_.omega(0), last = database_.omega(database_.omega.size() - 1);
+  const LinearModel m = linearize(first);
+  const Eigen::EigenSolver<Eigen::MatrixXd> modes(m.mass.partialPivLu().solve(m.stiffness), true);
+  double slowest = std::numeric_limits<double>::infinity();
+  int dof = 0;
+  for (Eigen::Index k = 0; k < modes.eigenvalues().size(); ++k) {
+    const double lambda = modes.eigenvalues()(k).real();
+    if (lambda <= 0.0 || std::sqrt(lambda) >= slowest) continue;
+    slowest = std::sqrt(lambda);
+    modes.eigenvectors().col(k).cwiseAbs().maxCoeff(&dof);
+  }
+  if (slowest < first) {
+    notes_.push_back(fmt::format(
+        "the database's frequencies start at {:.3g} rad/s (T = {:.3g} s), above the model's slowest natural "
+        "frequency {:.3g} rad/s (T = {:.3g} s, mostly {}): A, B and X there are extrapolations",
+        first, 2.0 * pi / first, slowest, 2.0 * pi / slowest, dof_names_[std::size_t(dof)]));
+  }
+  double total = 0.0, below = 0.0, above = 0.0;
+  const auto& a = waves_->amplitudes();
+  for (std::size_t k = 1; k < a.size(); ++k) {
+    const double w = static_cast<double>(k) * waves_->delta_omega(), energy = std::norm(a[k]);
+    total += energy;
+    if (w < first) below += energy;
+    if (w > last) above += energy;
+  }
+  if (total > 0.0 && below + above > 0.01 * total) {
+    notes_.push_back(
+        fmt::format("{:.3g} % of the sea's variance lies below and {:.3g} % above the database's "
+                    "{:.3g} … {:.3g} rad/s, where X is held and zero",
+                    100.0 * below / total, 100.0 * above / total, first, last));
   }
 }
 
@@ -603,8 +646,8 @@ LinearModel System::linearize(double omega) const {
     m.damping += database_.damping_at(omega);
   }
   for (const auto& model : models_) model->add_linear(omega, m);
-  m.excitation = database_.has_excitation() ? database_.excitation_at(omega, waves_->heading_deg())
-                                            : Eigen::VectorXcd::Zero(n);
+  m.excitation =
+      database_.has_excitation() ? database_.excitation_at(omega, waves_->heading_deg()) : Eigen::VectorXcd::Zero(n);
   return m;
 }
 

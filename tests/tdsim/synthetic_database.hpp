@@ -17,6 +17,7 @@ namespace test {
 struct SyntheticHydro {
   Eigen::MatrixXd added_mass, damping, stiffness;        ///< SI, n×n; added_mass is also A(0) and A(∞)
   std::function<Eigen::MatrixXd(double)> added_mass_of;  ///< A(ω) on the frequency table, when given
+  std::function<Eigen::MatrixXd(double)> damping_of;     ///< B(ω) on the frequency table, when given
   Eigen::VectorXcd excitation;                           ///< SI per m of amplitude, heading 0
   double omega_min = 0.05, omega_max = 4.0, step = 0.05;
   double density = 1025.0, gravity = 9.80665;
@@ -37,11 +38,12 @@ inline void write_synthetic_database(const std::filesystem::path& prefix, const 
   for (int k = count; k >= 0; --k) {  // WAMIT lists periods ascending: frequencies descending
     const double omega = h.omega_min + k * h.step, per = 2.0 * std::numbers::pi / omega;
     const Eigen::MatrixXd a = h.added_mass_of ? h.added_mass_of(omega) : h.added_mass;
+    const Eigen::MatrixXd b = h.damping_of ? h.damping_of(omega) : h.damping;
     for (Eigen::Index i = 0; i < n; ++i) {
       for (Eigen::Index j = 0; j < n; ++j) {
-        if (a(i, j) != 0.0 || h.damping(i, j) != 0.0) {
+        if (a(i, j) != 0.0 || b(i, j) != 0.0) {
           one << fmt::format("{:14.6E} {:5d} {:5d} {:14.6E} {:14.6E}\n", per, i + 1, j + 1, a(i, j) / h.density,
-                             h.damping(i, j) / (h.density * omega));
+                             b(i, j) / (h.density * omega));
         }
       }
       const std::complex<double> x = h.excitation[i] / (h.density * h.gravity);

@@ -150,3 +150,21 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
              " --set hydro.database=" + (dir / "Spar").string() + " --set output.file=" + (dir / "oc3.out").string(),
          "Spar.hst");
 }
+
+// The bundled two-body WAMIT-format example (no sidecar, a NUMHDR header, approach: multibody with
+// hydro.bodies): the float's slider period by the eigen-analysis with A(ω_n) and by a free decay with
+// the full radiation memory, two independent routes (without the PTO, whose damping would let the
+// platform's heave dominate the decay record).
+TEST(TdsimCli, TwoBodyWamitExampleDecaysAtItsEigenPeriod) {
+  const std::string model = (test::source_dir() / "examples/wamit-twobody/model.yaml").string();
+  const auto eig = test::run_tool("tdsim", "eig " + model + " --json --quiet");
+  ASSERT_EQ(eig.status, 0) << eig.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(eig.out, m, std::regex("\"period\": *([-0-9.eE+]+)[^}]*\"dominant\": *\"wec_z\"")))
+      << eig.out;
+  const double eigen_period = std::stod(m[1]);
+  const auto decay = test::run_tool(
+      "tdsim", "decay " + model + " --dof wec_z --offset 0.5 --duration 120 --json --quiet --set pto=[]");
+  ASSERT_EQ(decay.status, 0) << decay.err;
+  EXPECT_NEAR(json_number(decay.out, "period"), eigen_period, 0.02 * eigen_period) << decay.out;
+}

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -189,6 +190,85 @@ TEST(HydroDatabase, BadFilesAreOneSentenceNamingFileAndLine) {
   EXPECT_THROW(tdsim::read_wamit(no_hst, kWater), meshes::IoError);
   EXPECT_NE(error_of(synthetic("no-sidecar", kDotOne, kDotThree, kDotHst, "")).find("6 rigid modes per body"),
             std::string::npos);
+}
+
+// WAMIT files as other tools deliver them: NUMHDR = 1 header lines (every WEC-Sim example) are
+// skipped; without a .3 the database serves still water and says what needs the forces.
+TEST(HydroDatabase, HeaderLinesAreSkippedAndTheDot3IsOptional) {
+  const std::string header = " WAMIT Numeric Output -- Filename  db.1  15-Dec-2026\n";
+  const auto plain = tdsim::read_wamit(synthetic("no-header"), kWater);
+  const auto headed = tdsim::read_wamit(synthetic("header", header + kDotOne, header + kDotThree), kWater);
+  EXPECT_EQ(headed.added_mass[1], plain.added_mass[1]);
+  EXPECT_EQ(headed.excitation[1], plain.excitation[1]);
+  // A text line among the numbers is still an error, naming its line.
+  EXPECT_NE(error_of(synthetic("text", kDotOne + " WAMIT\n")).find("db.1:17: expected 'PER I J A [B]'"),
+            std::string::npos);
+  const auto no_three = synthetic("no-dot-3");
+  std::filesystem::remove(no_three.string() + ".3");
+  const auto still = tdsim::read_wamit(no_three, kWater);
+  EXPECT_FALSE(still.has_excitation());
+  EXPECT_EQ(still.added_mass[0], plain.added_mass[0]);
+  try {
+    still.excitation_at(1.0, 0.0);
+    ADD_FAILURE() << "exciting forces from a database without a .3";
+  } catch (const meshes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no exciting forces (no"), std::string::npos) << e.what();
+  }
+  // A heading beyond a span under 360° is named without float noise.
+  try {
+    plain.excitation_at(1.0, 120.0);
+    ADD_FAILURE() << "a heading outside the database";
+  } catch (const meshes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wave heading 120 deg is outside the headings 0 .. 90 deg"), std::string::npos)
+        << e.what();
+  }
+}
+
+// A WAMIT .out beside the numeric files (its layout: tests/tdsim/test_wamit_out.cpp) gives ULEN when
+// neither the model nor a sidecar does; the model's ULEN, gravity and depth win over it, with a note.
+TEST(HydroDatabase, DotOutGivesUlenAndItsDisagreementsAreNoted) {
+  const auto prefix = synthetic("dot-out", " 0.0 1 5 2.0\n 0.0 5 5 3.0\n 10.0 1 5 1.5 0.5\n 10.0 5 5 2.5 0.7\n",
+                                " 10.0 0.0 5 1.0 0.0 1.0 0.0\n", "5 5 4.0\n6 6 0.0\n", "");
+  write(prefix.string() + ".out",
+        " WAMIT  Release 7.4\n\n Low-order panel method  (ILOWHI=0)\n\n"
+        " Gravity:     9.00000                Length scale:       10.00000\n"
+        " Water depth:       150.00000\n\n Total panels:  1200    Waterline panels:   40\n"
+        " XBODY =    0.0000 YBODY =    0.0000 ZBODY =    0.0000 PHIBODY =   0.0\n"
+        " Volumes (VOLX,VOLY,VOLZ):           800.000      800.000      800.000\n"
+        " Center of Buoyancy (Xb,Yb,Zb):      0.000000     0.000000    -4.000000\n");
+  const auto from_out = tdsim::read_wamit(prefix, kWater);
+  EXPECT_DOUBLE_EQ(from_out.ulen, 10.0);
+  EXPECT_NEAR(from_out.hydrostatic_stiffness(4, 4), 4.0 * kRho * kG * 1e4, 1e-6);
+  ASSERT_TRUE(from_out.out.has_value());
+  ASSERT_EQ(from_out.out->bodies.size(), 1u);
+  EXPECT_DOUBLE_EQ(*from_out.out->bodies[0].volume, 800.0);
+  const auto mentions = [](const tdsim::HydroDatabase& db, const std::string& words) {
+    return std::ranges::any_of(db.notes, [&](const std::string& n) { return n.find(words) != std::string::npos; });
+  };
+  EXPECT_TRUE(mentions(from_out, "db.out:5: gravity 9 m/s², but the water's 9.81 m/s² is used"));
+  EXPECT_TRUE(mentions(from_out, "db.out:6: water depth 150 m, but the substructure's water is inf m deep"));
+  const auto given = tdsim::read_wamit(prefix, kWater, 1.0);
+  EXPECT_DOUBLE_EQ(given.ulen, 1.0);
+  EXPECT_TRUE(mentions(given, "db.out:5: ULEN 10 m, but hydro.ulen = 1 m is used"));
+}
+
+// Without PER = 0, A∞ comes from Ogilvie's relation; an irregular-frequency spike in A(ω) at 3 of the
+// 60 frequencies — in the upper half, where a mean over it would have moved A∞ by 3/30 of the spike
+// — leaves the median at the exact value. B = b ω²/(1+ω²)² and A − A∞ its transform pair (as
+// test_radiation's ClosedFormTransformPair: Gradshteyn & Ryzhik 3.723.2, 3.729.1).
+TEST(HydroDatabase, InfiniteFrequencyAddedMassWithoutPerZeroIgnoresASpike) {
+  const double b = 1000.0, a_inf = 2000.0;
+  std::string one;
+  for (int k = 60; k >= 1; --k) {
+    const double w = 0.1 * k, per = 2 * pi / w;
+    double a = a_inf + 0.5 * b * (1 - w * w) / std::pow(1 + w * w, 2);
+    if (k >= 50 && k <= 52) a += 0.5 * a_inf;  // the spike, at 5.0–5.2 rad/s
+    const double damping = b * w * w / std::pow(1 + w * w, 2);
+    one += fmt::format("{:.8E} 3 3 {:.8E} {:.8E}\n", per, a / kRho, damping / (kRho * w));
+  }
+  const auto db = tdsim::read_wamit(synthetic("spike", one, "", "3 3 1.0\n6 6 0.0\n", ""), kWater);
+  EXPECT_TRUE(db.added_mass_infinite_extrapolated);
+  EXPECT_NEAR(db.added_mass_infinite(2, 2), a_inf, 2e-3 * a_inf);
 }
 
 // Real WAMIT output of the OC3 spar (../shared/data/oc3; ULEN = 1), with OC3's water (ρ = 1025,

@@ -74,9 +74,9 @@ TEST(StateSpace, ClosedFormKernelIsOrderTwo) {
 
 // Two DOFs with B = f(ω) [[b, c], [c, 2b]], f = ω²/(1+ω²)² and c = 1.01 √2 b: B is indefinite at
 // every ω (det = 2b²f²(1 − 1.01²) < 0): scaled by the diagonal peaks (f_max = 1/4 at ω = 1) it is
-// (f/f_max) [[1, 1.01], [1.01, 1]], eigenvalues (f/f_max)(1 ± 1.01), one slightly negative, one large. The passivity correction then constrains only the low
-// eigenvalue (low = 1 < n = 2) and must still end dissipative, within the tolerance (the kernels are
-// the closed form of ClosedFormTransformPair).
+// (f/f_max) [[1, 1.01], [1.01, 1]], eigenvalues (f/f_max)(1 ± 1.01), one slightly negative, one large. The passivity
+// correction then constrains only the low eigenvalue (low = 1 < n = 2) and must still end dissipative, within the
+// tolerance (the kernels are the closed form of ClosedFormTransformPair).
 TEST(StateSpace, PassivityCorrectionLiftsOneEigenvalueOfTwo) {
   tdsim::HydroDatabase db;
   db.modes = {{"surge", false}, {"heave", false}};
@@ -180,7 +180,8 @@ TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
   RecordProperty("scaled_dissipation_before_correction", fmt::format("{:.3g}", ss.raw_scaled_dissipation));
   RecordProperty("passivity_change", fmt::format("{:.3g}", ss.passivity_change));
   RecordProperty("states", ss.state_count());
-  RecordProperty("max_relative_rms_error", fmt::format("{:.4f}", ss.max_relative_rms_error));
+  RecordProperty("max_relative_rms_error", fmt::format("{:.2g}", ss.max_relative_rms_error));
+  RecordProperty("max_relative_transfer_error", fmt::format("{:.2g}", ss.max_relative_transfer_error));
 }
 
 /// Memory forces for q̇(t) (switched on at t = 0) at t_m = m dt, by convolution and by the state space

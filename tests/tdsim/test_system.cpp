@@ -159,9 +159,8 @@ TEST(System, ElevationRecordInFiniteDepthEqualsTheRegularWave) {
       // record rings from its cut ends as 1/(π × samples away)): the mean removed is an endpoint's 1/6841.
       for (int i = -2880; i <= 3960; ++i) f << fmt::format("{:.17g} {:.17g}\n", 0.1 * i, eta.at(0.1 * i, 0));
     }
-    const tdsim::System recorded(
-        cylinder_model("record-" + depth, h, fmt::format("waves: {{type: elevation, file: {}}}\n", record.string()) + rest,
-                       depth));
+    const tdsim::System recorded(cylinder_model(
+        "record-" + depth, h, fmt::format("waves: {{type: elevation, file: {}}}\n", record.string()) + rest, depth));
     auto options = tdsim::run_options(regular);
     options.keep_dofs = true;
     const auto a = tdsim::simulate(regular, regular.initial_state(), options);
@@ -177,6 +176,57 @@ TEST(System, ElevationRecordInFiniteDepthEqualsTheRegularWave) {
     EXPECT_GT(largest, 0.5) << depth;
     EXPECT_LT(worst, 1e-3 * largest) << depth;
   }
+}
+
+// What a database cannot serve is refused before the radiation fit, in one sentence: waves without a
+// .3, a heading outside the database's; a fit that cannot meet its tolerance says what to change.
+TEST(System, DatabaseLimitsAreRefusedUpFront) {
+  auto h = cylinder_hydro(2.0e5);
+  h.damping_of = [](double w) {  // a smooth B(ω) with memory to fit
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(6, 6);
+    b(2, 2) = 4.0e5 * w * w / std::pow(1.0 + w * w, 2);
+    return b;
+  };
+  const auto base = cylinder_model("limits", h, "simulation: {duration: 100, dt: 0.02}\n");
+  const auto error = [&](const std::vector<std::string>& overrides) {
+    try {
+      const tdsim::System system(tdsim::load_model_config(base.file, overrides));
+    } catch (const meshes::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string regular = "waves={type: regular, height: 1.0, period: 9.0, heading_deg: 30}";
+  EXPECT_NE(error({regular}).find("wave heading 30 deg is outside the headings 0 .. 0 deg"), std::string::npos)
+      << error({regular});
+  EXPECT_NE(error({"hydro.radiation=state-space", "hydro.state_space_tolerance=1e-9"}).find("only within"),
+            std::string::npos)
+      << error({"hydro.radiation=state-space", "hydro.state_space_tolerance=1e-9"});
+  EXPECT_EQ(error({"hydro.radiation=state-space"}), "no error");
+  std::filesystem::remove(base.file.parent_path() / "cyl.3");
+  EXPECT_NE(error({"waves={type: regular, height: 1.0, period: 9.0}"}).find("has no exciting forces (no .3 file)"),
+            std::string::npos);
+  EXPECT_EQ(error({}), "no error");  // still water needs no .3
+}
+
+// A table of periods ≤ 3.1 s (ω ≥ 2 rad/s) cannot describe the cylinder's heave at its natural
+// frequency √(ρ g A_wp / (m + a)) = 0.55 rad/s, nor a 9 s wave: both are said, with the range missing.
+TEST(System, TableRangeShortOfTheModelAndTheSeaIsReported) {
+  auto h = cylinder_hydro(2.0e5);
+  h.excitation[2] = rho * g * 25.0 * pi;
+  const auto mentions = [](const tdsim::System& s, const std::string& words) {
+    return std::ranges::any_of(s.notes(), [&](const std::string& n) { return n.find(words) != std::string::npos; });
+  };
+  const std::string rest = "simulation: {duration: 100, dt: 0.02}\nwaves: {type: regular, height: 1.0, period: 9.0}\n";
+  const tdsim::System full(cylinder_model("range-full", h, rest));
+  EXPECT_FALSE(mentions(full, "extrapolations"));
+  EXPECT_FALSE(mentions(full, "of the sea's variance"));
+  h.omega_min = 2.0;
+  const tdsim::System short_table(cylinder_model("range-short", h, rest));
+  const double natural = std::sqrt(rho * g * 25.0 * pi / (mass + 1.0e6));
+  EXPECT_TRUE(mentions(short_table, fmt::format("slowest natural frequency {:.3g} rad/s", natural)));
+  EXPECT_TRUE(mentions(short_table, "100 % of the sea's variance lies below"))
+      << fmt::format("{}", fmt::join(short_table.notes(), "\n"));
 }
 
 // The wave samplings' memory is checked before anything expensive: a model over waves.memory_limit_mb

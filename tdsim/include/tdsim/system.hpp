@@ -101,6 +101,10 @@ class System {
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  /// Notes when the model's slowest natural frequency or more than 1 % of the sea's variance lies
+  /// outside the database's frequencies (where A, B and X are extrapolated).
+  void note_table_range();
+
   ModelConfig config_;
   Structure structure_;
   HydroDatabase database_;
