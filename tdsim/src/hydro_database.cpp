@@ -128,8 +128,8 @@ void reconcile_out(HydroDatabase& db, const WamitOut& out, const meshes::Water& 
   const auto where = [&](int line) { return fmt::format("{}:{}", out.path.string(), line); };
   if (out.ulen) {
     if (ulen && differ(*ulen, *out.ulen)) {
-      db.notes.push_back(fmt::format("{}: ULEN {:g} m, but hydro.ulen = {:g} m is used", where(out.line_of_ulen),
-                                     *out.ulen, *ulen));
+      db.notes.push_back(
+          fmt::format("{}: ULEN {:g} m, but hydro.ulen = {:g} m is used", where(out.line_of_ulen), *out.ulen, *ulen));
     } else if (!ulen && !db.has_sidecar) {
       db.ulen = *out.ulen;
     }
@@ -170,8 +170,7 @@ void default_modes(HydroDatabase& db, int n, const std::filesystem::path& file) 
 
 }  // namespace
 
-HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water,
-                         std::optional<double> ulen) {
+HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water, std::optional<double> ulen) {
   if (ulen && (!(*ulen > 0.0) || !std::isfinite(*ulen)))
     throw InputError(fmt::format("ULEN must be > 0 m, got {}", *ulen));
   HydroDatabase db;
@@ -194,9 +193,8 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
 
   const auto lines1 = read_numbers(path1, "PER I J A [B]", {4, 5});
   // Without a .3 the database has no exciting forces: still water only (System refuses waves).
-  const auto lines3 = std::filesystem::is_regular_file(path3)
-                          ? read_numbers(path3, "PER BETA I |X| phase Re Im", {7})
-                          : std::vector<Line>{};
+  const auto lines3 = std::filesystem::is_regular_file(path3) ? read_numbers(path3, "PER BETA I |X| phase Re Im", {7})
+                                                              : std::vector<Line>{};
   const auto lines_hst = read_numbers(path_hst, "I J C", {3});
 
   // The mode count: the highest index of .1 and .hst (WAMIT leaves vanishing entries out of .1 but
@@ -321,6 +319,16 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
     db.added_mass_infinite_extrapolated = true;
   }
   return db;
+}
+
+void HydroDatabase::reorder_coefficients(const Eigen::VectorXi& order) {
+  const auto permute = [&](const Eigen::MatrixXd& m) -> Eigen::MatrixXd { return m(order, order); };
+  for (auto& a : added_mass) a = permute(a);
+  for (auto& b : damping) b = permute(b);
+  if (added_mass_zero) added_mass_zero = permute(*added_mass_zero);
+  added_mass_infinite = permute(added_mass_infinite);
+  hydrostatic_stiffness = permute(hydrostatic_stiffness);
+  for (auto& x : excitation) x = x(order, Eigen::indexing::all).eval();
 }
 
 Eigen::MatrixXd HydroDatabase::added_mass_at(double w) const {

@@ -90,12 +90,13 @@ std::vector<RotationDof> rotation_dofs(const meshes::Substructure& s, const std:
 }  // namespace
 
 HydroDatabase label_wamit_bodies(const HydroDatabase& wamit, const meshes::Substructure& s,
-                                const std::vector<std::string>& bodies) {
+                                 const std::vector<std::string>& bodies) {
   const std::size_t count = s.components.size();
   if (wamit.has_sidecar) {
-    throw meshes::InputError(fmt::format("hydro.bodies is for WAMIT output without a sidecar; the sidecar '{}.yaml' "
-                                         "names the bodies of '{}' already",
-                                         wamit.prefix.string(), wamit.prefix.string()));
+    throw meshes::InputError(
+        fmt::format("hydro.bodies is for WAMIT output without a sidecar; the sidecar '{}.yaml' "
+                    "names the bodies of '{}' already",
+                    wamit.prefix.string(), wamit.prefix.string()));
   }
   if (bodies.size() != count) {
     throw meshes::InputError(fmt::format("hydro.bodies names {} bodies but the substructure has {} components ({})",
@@ -162,13 +163,7 @@ HydroDatabase label_wamit_bodies(const HydroDatabase& wamit, const meshes::Subst
   Eigen::VectorXi order(6 * Eigen::Index(count));
   for (std::size_t c = 0; c < count; ++c)
     for (int k = 0; k < 6; ++k) order(6 * Eigen::Index(c) + k) = 6 * body_of[c] + k;
-  const auto permute = [&](const auto& m) { return m(order, order).eval(); };
-  for (auto& a : db.added_mass) a = permute(a);
-  for (auto& b : db.damping) b = permute(b);
-  if (db.added_mass_zero) db.added_mass_zero = permute(*db.added_mass_zero);
-  db.added_mass_infinite = permute(db.added_mass_infinite);
-  db.hydrostatic_stiffness = permute(db.hydrostatic_stiffness);
-  for (auto& x : db.excitation) x = x(order, Eigen::indexing::all).eval();
+  db.reorder_coefficients(order);
   return db;
 }
 

@@ -309,13 +309,7 @@ void name_generalized_modes(HydroDatabase& db, const std::vector<std::string>& n
                     db.prefix.string(), db.ulen));
   }
   for (int k = 6; k < n; ++k) db.modes[std::size_t(k)] = {dofs[std::size_t(k)], rotation[std::size_t(k)]};
-  const auto permute = [&](const auto& m) { return m(order, order).eval(); };
-  for (auto& a : db.added_mass) a = permute(a);
-  for (auto& b : db.damping) b = permute(b);
-  if (db.added_mass_zero) db.added_mass_zero = permute(*db.added_mass_zero);
-  db.added_mass_infinite = permute(db.added_mass_infinite);
-  db.hydrostatic_stiffness = permute(db.hydrostatic_stiffness);
-  for (auto& x : db.excitation) x = x(order, Eigen::indexing::all).eval();
+  db.reorder_coefficients(order);
 }
 
 /// The state-space fit of K, or an InputError that says what to change when no realisation meets

@@ -260,6 +260,16 @@ TEST_F(Multibody, PtoPowerIsTheDampersMeanDissipation) {
 
 namespace {
 
+/// The InputError a System on `c` gives, or "no error".
+std::string message(const tdsim::ModelConfig& c) {
+  try {
+    tdsim::System s(c);
+  } catch (const meshes::InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 /// The database's files without the sidecar, as WAMIT output comes; `swap` exchanges bodies 1 and 2
 /// (modes 1–6 and 7–12) in every index column, as a WAMIT run listing the bodies the other way round.
 std::filesystem::path bare_copy(const std::filesystem::path& prefix, const std::string& name, bool swap = false) {
@@ -289,19 +299,14 @@ std::filesystem::path bare_copy(const std::filesystem::path& prefix, const std::
 // hydro.modes give the linear model of the sidecar routes; without those names a 12- or 7-mode
 // database is refused, never matched to the DOFs by its count.
 TEST_F(Multibody, WamitOutputWithoutSidecarNeedsItsBodiesAndModesNamed) {
-  const auto message = [](const tdsim::ModelConfig& c) {
-    try {
-      tdsim::System s(c);
-    } catch (const meshes::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const tdsim::System gen(model("generalized"));
-  const auto multibody = bare_copy(dir_ / "db/multibody", "plain"), swapped = bare_copy(dir_ / "db/multibody", "swapped", true);
+  const auto multibody = bare_copy(dir_ / "db/multibody", "plain"),
+             swapped = bare_copy(dir_ / "db/multibody", "swapped", true);
   const auto generalized = bare_copy(dir_ / "db/generalized", "generalized");
-  const tdsim::System plain(model("multibody", {"hydro.database=" + multibody.string(), "hydro.bodies=[platform, wec]"}));
-  const tdsim::System reversed(model("multibody", {"hydro.database=" + swapped.string(), "hydro.bodies=[wec, platform]"}));
+  const tdsim::System plain(
+      model("multibody", {"hydro.database=" + multibody.string(), "hydro.bodies=[platform, wec]"}));
+  const tdsim::System reversed(
+      model("multibody", {"hydro.database=" + swapped.string(), "hydro.bodies=[wec, platform]"}));
   const tdsim::System named(model("generalized", {"hydro.database=" + generalized.string(), "hydro.modes=[wec_ry]"}));
   for (const double period : {5.0, 8.0, 12.0, 20.0}) {
     const double omega = 2 * std::numbers::pi / period;
@@ -320,14 +325,6 @@ TEST_F(Multibody, WamitOutputWithoutSidecarNeedsItsBodiesAndModesNamed) {
 }
 
 TEST_F(Multibody, RefusesDatabasesThatAreNotPerComponentRigid) {
-  const auto message = [](const tdsim::ModelConfig& c) {
-    try {
-      tdsim::System s(c);
-    } catch (const meshes::InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   // The generalized database: 7 modes, not 6 per component.
   EXPECT_NE(message(model("generalized", {"hydro.approach=multibody"})).find("needs 6 per component"),
             std::string::npos);

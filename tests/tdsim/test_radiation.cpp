@@ -72,6 +72,18 @@ TEST(StateSpace, ClosedFormKernelIsOrderTwo) {
   }
 }
 
+/// min over a fine linear grid (0–20 rad/s, step 0.005: not the fit's own) of the smallest eigenvalue
+/// of S sym Re H(iω) S, S = diag(scale).
+double lowest_scaled_dissipation(const tdsim::StateSpaceRadiation& ss, const Eigen::VectorXd& scale) {
+  double lowest = 0.0;
+  for (double omega = 0.0; omega <= 20.0; omega += 0.005) {
+    const Eigen::MatrixXd re = ss.transfer(omega).real();
+    const Eigen::MatrixXd scaled = scale.asDiagonal() * (0.5 * (re + re.transpose())) * scale.asDiagonal();
+    lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues()(0));
+  }
+  return lowest;
+}
+
 // Two DOFs with B = f(ω) [[b, c], [c, 2b]], f = ω²/(1+ω²)² and c = 1.01 √2 b: B is indefinite at
 // every ω (det = 2b²f²(1 − 1.01²) < 0): scaled by the diagonal peaks (f_max = 1/4 at ω = 1) it is
 // (f/f_max) [[1, 1.01], [1.01, 1]], eigenvalues (f/f_max)(1 ± 1.01), one slightly negative, one large. The passivity
@@ -97,14 +109,8 @@ TEST(StateSpace, PassivityCorrectionLiftsOneEigenvalueOfTwo) {
   EXPECT_LE(ss.passivity_change, ss.tolerance);
   EXPECT_LE(ss.max_relative_rms_error, ss.tolerance);
   // Off the correction's own grid: sym Re H(iω) scaled by the diagonal peaks on a fine linear grid.
-  const Eigen::Vector2d scale(1.0 / std::sqrt(0.25 * kB), 1.0 / std::sqrt(0.5 * kB));
-  double lowest = 0.0;
-  for (double omega = 0.0; omega <= 20.0; omega += 0.005) {
-    const Eigen::Matrix2d re = ss.transfer(omega).real();
-    const Eigen::Matrix2d scaled = scale.asDiagonal() * (0.5 * (re + re.transpose())) * scale.asDiagonal();
-    lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scaled).eigenvalues()(0));
-  }
-  EXPECT_GE(lowest, -1e-6);
+  EXPECT_GE(lowest_scaled_dissipation(ss, Eigen::Vector2d(1.0 / std::sqrt(0.25 * kB), 1.0 / std::sqrt(0.5 * kB))),
+            -1e-6);
 }
 
 // OC3 spar: real WAMIT output (../shared/data/oc3), ρ = 1025 kg/m³, g = 9.80665 m/s².
@@ -164,12 +170,7 @@ TEST(StateSpaceOc3, FitsWithinTwoPercentStableAndDissipative) {
   Eigen::VectorXd peak = Eigen::VectorXd::Zero(6);
   for (const auto& b : db.damping) peak = peak.cwiseMax(b.diagonal());
   const Eigen::VectorXd scale = peak.unaryExpr([](double p) { return p > 0.0 ? 1.0 / std::sqrt(p) : 0.0; });
-  double lowest = 0.0;
-  for (double omega = 0.0; omega <= 20.0; omega += 0.005) {
-    const Eigen::MatrixXd re = ss.transfer(omega).real();
-    const Eigen::MatrixXd scaled = scale.asDiagonal() * (0.5 * (re + re.transpose())) * scale.asDiagonal();
-    lowest = std::min(lowest, Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(scaled).eigenvalues()(0));
-  }
+  const double lowest = lowest_scaled_dissipation(ss, scale);
   EXPECT_GE(lowest, -1e-6);
   // The fit as chosen was indefinite (WAMIT's sway–roll and surge–pitch B are nearly singular at low
   // ω), and the residue correction that made it dissipative moved K by less than the tolerance.

@@ -51,6 +51,10 @@ struct HydroDatabase {
   /// False without a .3 file: the database serves still water only.
   bool has_excitation() const { return !excitation.empty(); }
 
+  /// Mode k of every coefficient matrix and exciting force becomes the old mode order(k) (the caller
+  /// orders `modes`, `static_buoyancy` and `components` to match).
+  void reorder_coefficients(const Eigen::VectorXi& order);
+
   /// Linear in ω. Below the first frequency: towards A(0) when known, else held; above the last:
   /// A∞ + (A(ω_max) − A∞)(ω_max/ω)², which tends to A∞ as A(ω) does.
   Eigen::MatrixXd added_mass_at(double omega) const;
@@ -81,8 +85,8 @@ struct HydroDatabase {
 /// Reads <prefix>.1, .hst and, when present, .3 (+ <prefix>.yaml, bemgen's sidecar) and
 /// redimensionalises with the water's density and gravity (WAMIT rule: README, bemgen "Outputs"; ULEN
 /// `ulen` when given, else the sidecar's, else the .out's, else 1). A <prefix>.out beside them is
-/// read (wamit_out.hpp); where it disagrees with `water` or `ulen` those win, with a note. Text lines before a file's first numbers (WAMIT's
-/// NUMHDR header) are skipped. Errors (meshes::InputError / IoError): a missing .1 or .hst,
+/// read (wamit_out.hpp); where it disagrees with `water` or `ulen` those win, with a note. Text lines before a file's
+/// first numbers (WAMIT's NUMHDR header) are skipped. Errors (meshes::InputError / IoError): a missing .1 or .hst,
 /// unparsable line (file:line and what was expected), NaN/Inf, a mode index beyond the others,
 /// inconsistent frequencies between .1 and .3, sidecar ρ/g (or ULEN, when given) that disagree.
 HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Water& water,
