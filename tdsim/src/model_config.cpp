@@ -228,12 +228,16 @@ Simulation parse_simulation(const ConfigNode& node) {
 
 ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const auto root = ConfigNode::load_file_with_overrides(path, overrides);
-  root.allow_only(
-      {"name", "substructure", "attachments", "hydro", "pto", "mooring", "waves", "simulation", "initial", "output"});
+  root.allow_only({"name", "substructure", "water", "attachments", "hydro", "pto", "mooring", "waves", "simulation",
+                   "initial", "output"});
   ModelConfig m;
   m.file = path;
   m.name = root.string_or("name", path.stem().string());
   m.substructure = meshes::load_substructure(root.path("substructure"));
+  if (const auto water = root.optional_child("water")) {  // as bemgen's case: one substructure file, any depth
+    water->allow_only({"depth"});
+    m.substructure.water.depth = meshes::parse_water_depth(water->child("depth"));
+  }
   if (const auto a = root.optional_child("attachments")) {
     for (std::size_t i = 0; i < a->size(); ++i) m.attachments.push_back(parse_attachment(a->element(i)));
   }

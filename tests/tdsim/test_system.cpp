@@ -207,6 +207,20 @@ TEST(System, DatabaseLimitsAreRefusedUpFront) {
   EXPECT_NE(error({"waves={type: regular, height: 1.0, period: 9.0}"}).find("has no exciting forces (no .3 file)"),
             std::string::npos);
   EXPECT_EQ(error({}), "no error");  // still water needs no .3
+  // The model's water.depth replaces the substructure's (as bemgen's case key): a sidecar of another
+  // depth is then refused, naming both.
+  test::write_synthetic_database(base.file.parent_path() / "cyl", h);
+  std::ofstream(base.file.parent_path() / "cyl.yaml")
+      << "ulen: 1\ndensity: 1025\ngravity: 9.80665\ndepth: 320\nmodes:\n"
+      << "  - {name: surge, type: translation}\n  - {name: sway, type: translation}\n"
+      << "  - {name: heave, type: translation}\n  - {name: roll, type: rotation}\n"
+      << "  - {name: pitch, type: rotation}\n  - {name: yaw, type: rotation}\n";
+  EXPECT_NE(error({}).find("computed for a water depth of 320 m but the substructure's water is inf m deep"),
+            std::string::npos)
+      << error({});
+  EXPECT_EQ(error({"water={depth: 320}"}), "no error");
+  EXPECT_NE(error({"water={depth: 0}"}).find("expected a positive depth or inf"), std::string::npos)
+      << error({"water={depth: 0}"});
 }
 
 // A table of periods ≤ 3.1 s (ω ≥ 2 rad/s) cannot describe the cylinder's heave at its natural
