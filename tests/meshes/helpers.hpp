@@ -26,6 +26,13 @@ inline meshes::Substructure single(const std::string& geometry, double panel_siz
                            "\n    panel_size: " + std::to_string(panel_size) + "\n" + extra);
 }
 
+/// `text` with the first `from` replaced by `to` (a test failure when there is none).
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
 inline double relative_error(double value, double exact) { return std::abs(value - exact) / std::abs(exact); }
 
 inline std::filesystem::path source_dir() { return SOURCE_DIR; }

@@ -43,12 +43,6 @@ std::string error_of(const std::string& yaml) {
   return "";
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
 TEST(Substructure, IssueExampleLoads) {
   const auto s = test::substructure_from(kIssueExample);
   EXPECT_EQ(s.name, "windwec-pitching");
@@ -64,12 +58,13 @@ TEST(Substructure, IssueExampleLoads) {
 }
 
 TEST(Substructure, InfiniteDepth) {
-  EXPECT_TRUE(std::isinf(test::substructure_from(replaced(kIssueExample, "depth: 320.0", "depth: inf")).water.depth));
+  EXPECT_TRUE(
+      std::isinf(test::substructure_from(test::replaced(kIssueExample, "depth: 320.0", "depth: inf")).water.depth));
 }
 
 TEST(Substructure, UnknownKeyNamesItsLine) {
   const auto what =
-      error_of(replaced(kIssueExample, "    panel_size: 0.6\n", "    panel_size: 0.6\n    colour: red\n"));
+      error_of(test::replaced(kIssueExample, "    panel_size: 0.6\n", "    panel_size: 0.6\n    colour: red\n"));
   EXPECT_NE(what.find("test.yaml:18"), std::string::npos) << what;
   EXPECT_NE(what.find("unknown key 'colour'"), std::string::npos) << what;
   EXPECT_NE(what.find("components[1]"), std::string::npos) << what;
@@ -77,27 +72,27 @@ TEST(Substructure, UnknownKeyNamesItsLine) {
 
 TEST(Substructure, BadValuesAreOneClearSentence) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {replaced(kIssueExample, "panel_size: 0.6", "panel_size: -0.6"),
+      {test::replaced(kIssueExample, "panel_size: 0.6", "panel_size: -0.6"),
        "components[1].panel_size: expected a positive number"},
-      {replaced(kIssueExample, "panel_size: 1.5", "panel_size: 0"),
+      {test::replaced(kIssueExample, "panel_size: 1.5", "panel_size: 0"),
        "components[0].panel_size: expected a positive number"},
-      {replaced(kIssueExample, "[4.7, -12.0], [4.7, -120.0]", "[4.7, -12.0], [4.7, -1.0]"), "not monotonic"},
-      {replaced(kIssueExample, "r_top: 5.04", "r_top: -5.04"), "must be >= 0"},
-      {replaced(kIssueExample, "z_top: 1.0, z_bottom: -2.375", "z_top: -3.0, z_bottom: -2.375"),
+      {test::replaced(kIssueExample, "[4.7, -12.0], [4.7, -120.0]", "[4.7, -12.0], [4.7, -1.0]"), "not monotonic"},
+      {test::replaced(kIssueExample, "r_top: 5.04", "r_top: -5.04"), "must be >= 0"},
+      {test::replaced(kIssueExample, "z_top: 1.0, z_bottom: -2.375", "z_top: -3.0, z_bottom: -2.375"),
        "z_top (-3) must be above"},
-      {replaced(kIssueExample, "axis: [0, 1, 0]", "axis: [0, 0, 0]"), "axis must not be zero"},
-      {replaced(kIssueExample, "type: hinge", "type: weld"), "unknown joint type 'weld'"},
-      {replaced(kIssueExample, "type: frustum", "type: torus"), "unknown geometry type 'torus'"},
-      {replaced(kIssueExample, "symmetry: auto", "symmetry: maybe"), "expected auto, none, xz, yz or xz+yz"},
-      {replaced(kIssueExample, "depth: 320.0", "depth: -5"), "expected a positive depth or inf"},
-      {replaced(kIssueExample, "mass: 180000", "mass: lots"), "expected a number, got 'lots'"},
-      {replaced(kIssueExample, "cog: [20, 0, -1.5]", "cog: [20, 0]"), "expected a list of 3 numbers"},
-      {replaced(kIssueExample, "    mass: 180000\n", ""), "'mass' is missing"},
-      {replaced(kIssueExample, "name: wec", "name: platform"), "used twice"},
-      {replaced(kIssueExample, "    mass: 7466330\n",
-                "    joint: {type: slider, axis: [0, 0, 1]}\n    mass: 7466330\n"),
+      {test::replaced(kIssueExample, "axis: [0, 1, 0]", "axis: [0, 0, 0]"), "axis must not be zero"},
+      {test::replaced(kIssueExample, "type: hinge", "type: weld"), "unknown joint type 'weld'"},
+      {test::replaced(kIssueExample, "type: frustum", "type: torus"), "unknown geometry type 'torus'"},
+      {test::replaced(kIssueExample, "symmetry: auto", "symmetry: maybe"), "expected auto, none, xz, yz or xz+yz"},
+      {test::replaced(kIssueExample, "depth: 320.0", "depth: -5"), "expected a positive depth or inf"},
+      {test::replaced(kIssueExample, "mass: 180000", "mass: lots"), "expected a number, got 'lots'"},
+      {test::replaced(kIssueExample, "cog: [20, 0, -1.5]", "cog: [20, 0]"), "expected a list of 3 numbers"},
+      {test::replaced(kIssueExample, "    mass: 180000\n", ""), "'mass' is missing"},
+      {test::replaced(kIssueExample, "name: wec", "name: platform"), "used twice"},
+      {test::replaced(kIssueExample, "    mass: 7466330\n",
+                      "    joint: {type: slider, axis: [0, 0, 1]}\n    mass: 7466330\n"),
        "is the platform and cannot have a joint"},
-      {replaced(kIssueExample, "name: windwec-pitching\n", ""), "missing key 'name'"},
+      {test::replaced(kIssueExample, "name: windwec-pitching\n", ""), "missing key 'name'"},
   };
   for (const auto& [yaml, expected] : cases) {
     const auto what = error_of(yaml);
@@ -109,9 +104,9 @@ TEST(Substructure, BadValuesAreOneClearSentence) {
 
 TEST(Substructure, MissingFilesAreErrors) {
   EXPECT_THROW(meshes::load_substructure("/nonexistent/substructure.yaml"), meshes::IoError);
-  const auto what =
-      error_of(replaced(kIssueExample, "{type: frustum, r_top: 5.04, r_bottom: 4.904, z_top: 1.0, z_bottom: -2.375}",
-                        "{type: file, path: nowhere.stl}"));
+  const auto what = error_of(
+      test::replaced(kIssueExample, "{type: frustum, r_top: 5.04, r_bottom: 4.904, z_top: 1.0, z_bottom: -2.375}",
+                     "{type: file, path: nowhere.stl}"));
   EXPECT_NE(what.find("does not exist"), std::string::npos) << what;
 }
 
@@ -128,8 +123,8 @@ TEST(Substructure, InvalidYamlNamesItsLine) {
 
 TEST(Substructure, FreeJointKeepsTranslationsBeforeRotations) {
   const auto s =
-      test::substructure_from(replaced(kIssueExample, "{type: hinge, point: [3.25, 0, 2.0], axis: [0, 1, 0]}",
-                                       "{type: free, point: [20, 0, 0], dofs: [ry, z, x]}"));
+      test::substructure_from(test::replaced(kIssueExample, "{type: hinge, point: [3.25, 0, 2.0], axis: [0, 1, 0]}",
+                                             "{type: free, point: [20, 0, 0], dofs: [ry, z, x]}"));
   EXPECT_EQ(s.components[1].joint->dofs, (std::vector<std::string>{"x", "z", "ry"}));
 }
 

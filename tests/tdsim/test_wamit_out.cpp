@@ -359,15 +359,9 @@ std::string input_error(const std::string& name, const std::string& text) {
   return "";
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
-}
-
 TEST(WamitOut, ABrokenNumberNamesFileAndLine) {
   const auto path = test::scratch_dir("tdsim-wamit-out-broken") / "broken.out";
-  const std::string broken = replaced(kOneBodyDeep, "Gravity:     9.81000", "Gravity:     9.8I000");
+  const std::string broken = test::replaced(kOneBodyDeep, "Gravity:     9.81000", "Gravity:     9.8I000");
   const auto message = input_error("broken", broken);
   EXPECT_NE(message.find(path.string() + ":23: expected a gravity > 0 (m/s²) after 'Gravity:'"), std::string::npos)
       << message;
@@ -393,23 +387,23 @@ TEST(WamitOut, RecognisedLinesWithBadNumbersAreInputErrors) {
       {"     1     5   2.617214E+02", "     1   0.5   2.617214E+02", ":69: expected a row 'I J A(I,J)'"},
   };
   for (const auto& c : cases) {
-    const auto message = input_error("bad", replaced(kOneBodyDeep, c.from, c.to));
+    const auto message = input_error("bad", test::replaced(kOneBodyDeep, c.from, c.to));
     EXPECT_NE(message.find(c.expected), std::string::npos) << c.to << " -> " << message;
   }
 }
 
 TEST(WamitOut, StructuralMistakesAreInputErrors) {
   // A second header value (two runs pasted together, say).
-  auto message = input_error("twice", replaced(kOneBodyDeep, " Water depth:        infinite\n",
-                                               " Water depth:        infinite\n Water depth:  30.0\n"));
+  auto message = input_error("twice", test::replaced(kOneBodyDeep, " Water depth:        infinite\n",
+                                                     " Water depth:        infinite\n Water depth:  30.0\n"));
   EXPECT_NE(message.find(":25: expected one 'Water depth:' line (the first is line 24)"), std::string::npos) << message;
   // Volumes before any XBODY line.
-  message = input_error("early", replaced(kOneBodyDeep, " BODY PARAMETERS:\n",
-                                          " BODY PARAMETERS:\n Volumes (VOLX,VOLY,VOLZ):  1.0  1.0  1.0\n"));
+  message = input_error("early", test::replaced(kOneBodyDeep, " BODY PARAMETERS:\n",
+                                                " BODY PARAMETERS:\n Volumes (VOLX,VOLY,VOLZ):  1.0  1.0  1.0\n"));
   EXPECT_NE(message.find(":32: expected three volumes VOLX VOLY VOLZ (m³) after an 'XBODY =' line"), std::string::npos)
       << message;
   // Body 2 announced first.
-  message = input_error("order", replaced(kTwoBodiesFinite, "Body number: N= 1", "Body number: N= 2"));
+  message = input_error("order", test::replaced(kTwoBodiesFinite, "Body number: N= 1", "Body number: N= 2"));
   EXPECT_NE(message.find("expected 'Body number: N= 1' (bodies in order, each with its XBODY line)"), std::string::npos)
       << message;
 }
