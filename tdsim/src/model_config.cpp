@@ -220,79 +220,124 @@ Pto parse_pto(const ConfigNode& node) {
   return p;
 }
 
-/// `type: catenary`: line types, points (fixed anchors, vessel fairleads) and lines between them,
-/// copied `repeat.count` times about the platform's z axis by `repeat.angle_deg`.
-void parse_catenary(const ConfigNode& node, Mooring& m) {
+/// `type: catenary | lumped`: line types, points (fixed, vessel, connect) and lines between them,
+/// copied `repeat.count` times about the platform's z axis by `repeat.angle_deg` (copy k > 1 of a
+/// point or line named n is named "n/k").
+MooringSystem parse_mooring_system(const ConfigNode& node) {
   node.allow_only({"type", "line_types", "points", "lines", "repeat"});
-  struct LineType {
-    double diameter, mass_per_length, ea, seabed_friction;
-  };
-  std::map<std::string, LineType> types;
+  MooringSystem base;
+  base.source = node.where();
+  std::map<std::string, int> types, points;
   const auto line_types = node.child("line_types");
   for (const auto& name : line_types.keys()) {
     const auto t = line_types.child(name);
-    t.allow_only({"diameter", "mass_per_length", "ea", "seabed_friction"});
-    types[name] = {t.positive("diameter"), t.positive("mass_per_length"), t.positive("ea"),
-                   non_negative_or(t, "seabed_friction", 0.0)};
+    t.allow_only({"diameter", "mass_per_length", "ea", "seabed_friction", "cdn", "cdt", "can", "cat",
+                  "internal_damping"});
+    MooringLineType type{name,
+                         t.positive("diameter"),
+                         t.positive("mass_per_length"),
+                         t.positive("ea"),
+                         non_negative_or(t, "seabed_friction", 0.0),
+                         non_negative_or(t, "cdn", 0.0),
+                         non_negative_or(t, "cdt", 0.0),
+                         non_negative_or(t, "can", 0.0),
+                         non_negative_or(t, "cat", 0.0),
+                         t.number_or("internal_damping", 0.0),
+                         t.where()};
+    types[name] = static_cast<int>(base.types.size());
+    base.types.push_back(type);
   }
-  struct Point {
-    bool vessel;
-    Eigen::Vector3d position;
-  };
-  std::map<std::string, Point> points;
   const auto point_list = node.child("points");
   for (std::size_t i = 0; i < point_list.size(); ++i) {
     const auto p = point_list.element(i);
-    p.allow_only({"name", "type", "position"});
+    p.allow_only({"name", "type", "position", "mass", "volume", "cd_area", "ca_volume"});
     const auto type = p.string("type");
-    if (type != "fixed" && type != "vessel") {
-      p.child("type").fail(
-          fmt::format("unknown point type '{}' (expected fixed or vessel; connect points are not "
-                      "supported yet)",
-                      type));
+    MooringPoint point;
+    if (type == "fixed") {
+      point.kind = MooringPoint::Kind::Fixed;
+    } else if (type == "vessel") {
+      point.kind = MooringPoint::Kind::Vessel;
+    } else if (type == "connect") {
+      point.kind = MooringPoint::Kind::Connect;
+    } else {
+      p.child("type").fail(fmt::format("unknown point type '{}' (expected fixed, vessel or connect)", type));
     }
-    if (!points.emplace(p.string("name"), Point{type == "vessel", p.vector3("position")}).second)
+    if (point.kind != MooringPoint::Kind::Connect) p.allow_only({"name", "type", "position"});
+    point.name = p.string("name");
+    point.position = p.vector3("position");
+    point.mass = non_negative_or(p, "mass", 0.0);
+    point.volume = non_negative_or(p, "volume", 0.0);
+    point.cd_area = non_negative_or(p, "cd_area", 0.0);
+    point.ca_volume = non_negative_or(p, "ca_volume", 0.0);
+    point.where = p.where();
+    if (!points.emplace(point.name, static_cast<int>(base.points.size())).second)
       p.child("name").fail("a point of this name is given already");
+    base.points.push_back(point);
+  }
+  const auto lines = node.child("lines");
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const auto l = lines.element(i);
+    l.allow_only({"name", "type", "from", "to", "length", "segments"});
+    const auto find = [&](const std::map<std::string, int>& names, const char* key, const char* what) {
+      const auto it = names.find(l.string(key));
+      if (it == names.end()) l.child(key).fail(fmt::format("unknown {} '{}'", what, l.string(key)));
+      return it->second;
+    };
+    MooringLine line;
+    line.name = l.string_or("name", fmt::format("line {}", i + 1));
+    line.type = find(types, "type", "line type");
+    line.from = find(points, "from", "point");
+    line.to = find(points, "to", "point");
+    line.length = l.positive("length");
+    if (l.has("segments")) {
+      const double segments = l.number("segments");
+      if (!(segments >= 1.0) || segments != std::floor(segments) || segments > 1000.0)
+        l.child("segments").fail("expected a whole number of segments from 1 to 1000");
+      line.segments = static_cast<int>(segments);
+    }
+    line.where = l.where();
+    base.lines.push_back(line);
   }
   int count = 1;
   double angle_deg = 0.0;
   if (const auto r = node.optional_child("repeat")) {
     r->allow_only({"count", "angle_deg"});
-    count = static_cast<int>(r->positive("count"));
+    const double c = r->positive("count");
+    if (c != std::floor(c) || c > 100.0) r->child("count").fail("expected a whole number of copies from 1 to 100");
+    count = static_cast<int>(c);
     angle_deg = r->number("angle_deg");
   }
-  const auto lines = node.child("lines");
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const auto l = lines.element(i);
-    l.allow_only({"type", "from", "to", "length"});
-    const auto type = types.find(l.string("type"));
-    if (type == types.end()) l.child("type").fail(fmt::format("unknown line type '{}'", l.string("type")));
-    const auto from = points.find(l.string("from")), to = points.find(l.string("to"));
-    if (from == points.end() || to == points.end()) l.fail("'from' and 'to' must name points");
-    if (from->second.vessel == to->second.vessel)
-      l.fail("a catenary line runs from a fixed point (the anchor) to a vessel point (the fairlead)");
-    const auto& anchor = from->second.vessel ? to->second : from->second;
-    const auto& fairlead = from->second.vessel ? from->second : to->second;
-    for (int k = 0; k < count; ++k) {
-      const Eigen::Matrix3d turn =
-          Eigen::AngleAxisd(k * angle_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      m.lines.push_back({turn * anchor.position, turn * fairlead.position, l.positive("length"), type->second.diameter,
-                         type->second.mass_per_length, type->second.ea, type->second.seabed_friction, l.where()});
+  MooringSystem m = base;
+  for (int k = 1; k < count; ++k) {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(k * angle_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const int offset = static_cast<int>(m.points.size());
+    for (auto p : base.points) {
+      p.name = fmt::format("{}/{}", p.name, k + 1);
+      p.position = turn * p.position;
+      m.points.push_back(p);
+    }
+    for (auto l : base.lines) {
+      l.name = fmt::format("{}/{}", l.name, k + 1);
+      l.from += offset;
+      l.to += offset;
+      m.lines.push_back(l);
     }
   }
+  return m;
 }
 
 Mooring parse_mooring(const ConfigNode& node) {
   const auto type = node.string("type");
   Mooring m;
-  if (type == "catenary") {
-    m.type = Mooring::Type::Catenary;
-    parse_catenary(node, m);
+  if (type == "catenary" || type == "lumped") {
+    m.type = type == "catenary" ? Mooring::Type::Catenary : Mooring::Type::Lumped;
+    m.system = parse_mooring_system(node);
     return m;
   }
   node.allow_only({"type", "stiffness", "force"});
   if (type != "linear") {
-    node.child("type").fail(fmt::format("unknown mooring type '{}' (expected linear or catenary)", type));
+    node.child("type").fail(fmt::format("unknown mooring type '{}' (expected linear, catenary or lumped)", type));
   }
   if (const auto k = node.optional_child("stiffness")) m.stiffness = parse_named_matrix(*k);
   if (const auto f = node.optional_child("force")) m.force = parse_named_vector(*f);
@@ -386,7 +431,10 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
   if (const auto p = root.optional_child("pto")) {
     for (std::size_t i = 0; i < p->size(); ++i) m.ptos.push_back(parse_pto(p->element(i)));
   }
-  if (const auto moor = root.optional_child("mooring")) m.mooring = parse_mooring(*moor);
+  if (const auto moor = root.optional_child("mooring")) {
+    m.mooring = parse_mooring(*moor);
+    if (m.mooring.type != Mooring::Type::Linear) m.mooring.system.validate(m.substructure.water.depth);
+  }
   if (const auto w = root.optional_child("waves")) m.waves = parse_waves(*w);
   m.simulation = parse_simulation(root.child("simulation"));
   if (const auto i = root.optional_child("initial")) m.initial = parse_named_vector(*i);

@@ -86,7 +86,46 @@ TEST(Catenary, JacobianIsTheFiniteDifferenceInEveryRegime) {
   }
 }
 
-TEST(Catenary, SlackLineAndBadInputAreErrors) {
-  EXPECT_THROW(tdsim::solve_catenary(oc3_line(), 600.0, oc3_height), meshes::Error);  // hangs as an L
-  EXPECT_THROW(tdsim::solve_catenary(oc3_line(), -1.0, oc3_height), meshes::InputError);
+TEST(Catenary, SlackAndVerticalLinesHangStraightDown) {
+  // Slack: an L shape, the hanging part's stretched length the height, h = V/w + V²/(2 w EA).
+  const auto line = oc3_line();
+  const auto slack = tdsim::solve_catenary(line, 600.0, oc3_height);
+  EXPECT_TRUE(slack.slack);
+  EXPECT_EQ(slack.horizontal, 0.0);
+  const double v = slack.vertical, w = line.weight;
+  EXPECT_NEAR(v / w + v * v / (2.0 * w * line.axial_stiffness), oc3_height, 1e-9 * oc3_height);
+  EXPECT_NEAR(slack.seabed_length, line.length - v / w, 1e-9);
+  // Suspended and vertical: the integrated ODE at the solved (H, V) gives back the tiny span.
+  const tdsim::CatenaryLine hanging{400.0, 1000.0, 1.0e8, 0.0, false};
+  const auto vertical = tdsim::solve_catenary(hanging, 1e-5, 401.5);  // its own weight stretches it 0.8 m
+  const Eigen::Vector2d span = integrated_span(hanging, vertical.horizontal, vertical.vertical);
+  EXPECT_NEAR(span[0], 1e-5, 1e-9);
+  EXPECT_NEAR(span[1], 401.5, 1e-6);
+  EXPECT_THROW(tdsim::solve_catenary(hanging, 1e-5, 400.5), meshes::Error);  // slack: would push its lower end
+  EXPECT_THROW(tdsim::solve_catenary(line, -1.0, oc3_height), meshes::InputError);
+}
+
+TEST(Catenary, ProfileRunsFromTheLowerEndToTheSpan) {
+  // Seabed with friction reaching zero tension (λ > 0), without, fully suspended and slack: the
+  // profile starts at the lower end, ends at the solved span and stretches monotonically.
+  const tdsim::CatenaryLine suspended{400.0, 1000.0, 1.0e8, 0.0, false};
+  const struct {
+    tdsim::CatenaryLine line;
+    double l, h;
+  } cases[] = {{oc3_line(0.3), oc3_span, oc3_height},
+               {oc3_line(0.0), oc3_span, oc3_height},
+               {suspended, 300.0, 200.0},
+               {oc3_line(), 600.0, oc3_height}};
+  for (const auto& c : cases) {
+    const auto s = tdsim::solve_catenary(c.line, c.l, c.h);
+    EXPECT_LT(tdsim::catenary_profile(c.line, s, 0.0).norm(), 1e-9);
+    EXPECT_LT((tdsim::catenary_profile(c.line, s, c.line.length) - Eigen::Vector2d(c.l, c.h)).norm(), 1e-6 * c.l);
+    // Between nodes a chord is never longer than the stretched arc (at most the top tension's strain).
+    const double strain = std::hypot(s.horizontal, s.vertical) / c.line.axial_stiffness;
+    for (int k = 0; k < 100; ++k) {
+      const double a = c.line.length * k / 100.0, b = c.line.length * (k + 1) / 100.0;
+      const double chord = (tdsim::catenary_profile(c.line, s, b) - tdsim::catenary_profile(c.line, s, a)).norm();
+      EXPECT_LE(chord, (b - a) * (1.0 + strain) * (1.0 + 1e-9));
+    }
+  }
 }

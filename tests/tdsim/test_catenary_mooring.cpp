@@ -5,6 +5,8 @@
 // as the linear mooring.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "../meshes/helpers.hpp"
@@ -18,20 +20,36 @@ namespace {
 // The OC3 lines (the MAP++ deck in ../shared/data/oc3/openfast-inputs): anchors at 853.87 m radius on
 // the 320 m seabed, fairleads at 5.2 m radius 70 m down, 902.2 m of 0.09 m chain, 77.7066 kg/m,
 // EA 384.243e6 N, C_B 0.001, at 0°, 120°, 240°.
-std::vector<tdsim::CatenaryLineConfig> oc3_lines() {
-  std::vector<tdsim::CatenaryLineConfig> lines;
+tdsim::MooringSystem oc3_lines() {
+  tdsim::MooringSystem m;
+  m.source = "test";
+  tdsim::MooringLineType chain;
+  chain.name = "chain";
+  chain.diameter = 0.09;
+  chain.mass_per_length = 77.7066;
+  chain.ea = 384.243e6;
+  chain.seabed_friction = 0.001;
+  m.types.push_back(chain);
   for (int k = 0; k < 3; ++k) {
     const double a = k * 2.0 * 3.14159265358979 / 3.0;
-    lines.push_back({{853.87 * std::cos(a), 853.87 * std::sin(a), -320.0},
-                     {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0},
-                     902.2,
-                     0.09,
-                     77.7066,
-                     384.243e6,
-                     0.001,
-                     "test"});
+    using Kind = tdsim::MooringPoint::Kind;
+    tdsim::MooringPoint anchor, fairlead;
+    anchor.kind = Kind::Fixed;
+    anchor.name = fmt::format("anchor {}", k + 1);
+    anchor.position = {853.87 * std::cos(a), 853.87 * std::sin(a), -320.0};
+    fairlead.kind = Kind::Vessel;
+    fairlead.name = fmt::format("fairlead {}", k + 1);
+    fairlead.position = {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0};
+    m.points.push_back(anchor);
+    m.points.push_back(fairlead);
+    tdsim::MooringLine line;
+    line.name = fmt::format("line {}", k + 1);
+    line.from = 2 * k;
+    line.to = 2 * k + 1;
+    line.length = 902.2;
+    m.lines.push_back(line);
   }
-  return lines;
+  return m;
 }
 
 const std::string oc3_catenary =
@@ -84,11 +102,11 @@ TEST(CatenaryMooring, AnAnchorOffTheSeabedIsRefused) {
   const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
                                    {});
   auto lines = oc3_lines();
-  lines[1].anchor.z() = -300.0;
+  lines.points[2].position.z() = -300.0;
   try {
     const tdsim::CatenaryMooring mooring(structure, lines, meshes::Water{320.0, 1025.0, 9.80665});
     ADD_FAILURE();
   } catch (const meshes::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the anchor must lie on the seabed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fixed point 'anchor 2' must lie on the seabed"), std::string::npos) << e.what();
   }
 }

@@ -13,6 +13,7 @@
 
 #include "meshes/substructure.hpp"
 #include "tdsim/hydro/radiation/state_space.hpp"
+#include "tdsim/mooring/mooring_system.hpp"
 
 namespace tdsim {
 
@@ -87,23 +88,11 @@ struct Pto {
   std::string where;
 };
 
-/// A quasi-static elastic catenary line from an anchor on the seabed to a fairlead on the platform.
-struct CatenaryLineConfig {
-  Eigen::Vector3d anchor;        ///< m, global
-  Eigen::Vector3d fairlead;      ///< m, on the platform at rest (global axes)
-  double length = 0.0;           ///< unstretched, m
-  double diameter = 0.0;         ///< m (for the buoyancy of the line)
-  double mass_per_length = 0.0;  ///< in air, kg/m
-  double ea = 0.0;               ///< N
-  double seabed_friction = 0.0;  ///< C_B
-  std::string where;
-};
-
 struct Mooring {
-  enum class Type { Linear, Catenary } type = Type::Linear;
-  NamedMatrix stiffness;                  ///< linear
-  NamedVector force;                      ///< linear: at zero offset
-  std::vector<CatenaryLineConfig> lines;  ///< catenary, `repeat` applied
+  enum class Type { Linear, Catenary, Lumped } type = Type::Linear;
+  NamedMatrix stiffness;  ///< linear
+  NamedVector force;      ///< linear: at zero offset
+  MooringSystem system;   ///< catenary and lumped, `repeat` applied
 };
 
 struct Waves {

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "meshes/error.hpp"
 
@@ -33,24 +34,54 @@ CatenarySpan catenary_span(const CatenaryLine& line, double H, double V) {
   return out;
 }
 
+namespace {
+
+/// The line hanging straight down from the upper end: slack on the seabed (an L shape, H = 0), or
+/// suspended vertically between two points (H grows with l as the pendulum of its tension).
+CatenarySolution vertical_or_slack(const CatenaryLine& line, double l, double h, double hanging) {
+  const double L = line.length, w = line.weight, ea = line.axial_stiffness;
+  CatenarySolution out;
+  out.iterations = 1;
+  out.span << l, h;
+  if (line.anchored_on_seabed && L >= l + hanging) {
+    // h = s + w s²/(2 EA) for the hanging length s; the rest lies on the seabed without tension.
+    out.slack = true;
+    out.vertical = w * hanging;
+    out.seabed_length = L - hanging;
+    out.stiffness(1, 1) = w / (1.0 + out.vertical / ea);
+    out.jacobian << std::numeric_limits<double>::infinity(), 0.0, 0.0, 1.0 / out.stiffness(1, 1);
+    return out;
+  }
+  // Suspended and vertical: h = L + (V L − w L²/2)/EA; l = H (∫ds/T + L/EA) for small H.
+  const double v = ea * (h - L) / L + 0.5 * w * L, v_low = v - w * L;
+  if (!(v_low > 0.0)) {
+    throw meshes::Error(fmt::format(
+        "catenary: the vertical line is slack ({} m long between two points {} m apart)", L, h));
+  }
+  const double compliance = std::log(v / v_low) / w + L / ea;
+  out.horizontal = l / compliance;
+  out.vertical = v;
+  out.stiffness << 1.0 / compliance, 0.0, 0.0, ea / L;
+  out.jacobian << compliance, 0.0, 0.0, L / ea;
+  out.anchor_horizontal = out.horizontal;
+  out.anchor_vertical = v_low;
+  return out;
+}
+
+}  // namespace
+
 CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, std::optional<Eigen::Vector2d> guess) {
   const double L = line.length, w = line.weight, ea = line.axial_stiffness;
-  if (!(l > 0.0) || !(h >= 0.0) || !(L > 0.0) || !(w > 0.0) || !(ea > 0.0)) {
+  if (!(l >= 0.0) || !(h >= 0.0) || !(L > 0.0) || !(w > 0.0) || !(ea > 0.0)) {
     throw meshes::InputError(fmt::format(
-        "catenary: expected a horizontal span > 0 and a height >= 0 (got {} m, {} m) on a line of length, weight in "
+        "catenary: expected a horizontal span and a height >= 0 (got {} m, {} m) on a line of length, weight in "
         "water and EA > 0",
         l, h));
   }
-  // Slack to an L shape: the part hanging straight down from the fairlead and the rest on the seabed.
   const double hanging = std::sqrt(ea * ea / (w * w) + 2.0 * h * ea / w) - ea / w;
-  if (line.anchored_on_seabed && L >= l + hanging) {
-    throw meshes::Error(
-        fmt::format("catenary: the line is slack ({} m long for a span of {} m and a height of {} m): "
-                    "it hangs straight down to the seabed with no horizontal tension",
-                    L, l, h));
-  }
+  if ((line.anchored_on_seabed && L >= l + hanging) || l <= 1e-6 * L) return vertical_or_slack(line, l, h, hanging);
   Eigen::Vector2d x;
-  if (guess) {
+  if (guess && (*guess)[0] > 0.0) {
     x = *guess;
   } else {
     const double chord = std::hypot(l, h);
@@ -74,7 +105,9 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, st
   }
   out.horizontal = x[0];
   out.vertical = x[1];
+  out.span = target;
   out.jacobian = catenary_span(line, x[0], x[1]).jacobian;
+  out.stiffness = out.jacobian.inverse();
   if (line.anchored_on_seabed && x[1] < w * L) {
     out.seabed_length = L - x[1] / w;
     out.anchor_horizontal = std::max(x[0] - line.seabed_friction * w * out.seabed_length, 0.0);
@@ -83,6 +116,33 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, st
     out.anchor_vertical = x[1] - w * L;
   }
   return out;
+}
+
+Eigen::Vector2d catenary_profile(const CatenaryLine& line, const CatenarySolution& sol, double s) {
+  const double L = line.length, w = line.weight, ea = line.axial_stiffness, cb = line.seabed_friction;
+  const double H = sol.horizontal;
+  if (sol.slack) {  // along the seabed (gathered into the span), then straight up
+    const double lb = sol.seabed_length;
+    if (s <= lb) return {s * sol.span[0] / lb, 0.0};
+    const double p = s - lb;
+    return {sol.span[0], p + w * p * p / (2.0 * ea)};
+  }
+  if (H <= 0.0 || sol.seabed_length <= 0.0) {  // suspended from the lower end, V_A + w s at s
+    const double va = sol.vertical - w * L;
+    if (H <= 0.0) return {0.0, s + (va * s + 0.5 * w * s * s) / ea};
+    const double a = va / H, b = (va + w * s) / H;
+    return {H / w * (std::asinh(b) - std::asinh(a)) + H * s / ea,
+            H / w * (std::sqrt(1.0 + b * b) - std::sqrt(1.0 + a * a)) + (va * s + 0.5 * w * s * s) / ea};
+  }
+  // On the seabed up to the touchdown lb (tension H less the friction, not below 0), then suspended.
+  const double lb = sol.seabed_length;
+  const double s0 = cb > 0.0 ? std::max(lb - H / (cb * w), 0.0) : 0.0;
+  const auto seabed = [&](double x) {
+    return x <= s0 ? x : x + (H * (x - s0) - 0.5 * cb * w * ((lb - s0) * (lb - s0) - (lb - x) * (lb - x))) / ea;
+  };
+  if (s <= lb) return {seabed(s), 0.0};
+  const double p = s - lb, b = w * p / H;
+  return {seabed(lb) + H / w * std::asinh(b) + H * p / ea, H / w * (std::sqrt(1.0 + b * b) - 1.0) + w * p * p / (2.0 * ea)};
 }
 
 }  // namespace tdsim

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
@@ -10,52 +11,195 @@
 
 namespace tdsim {
 
-CatenaryMooring::CatenaryMooring(const Structure& structure, const std::vector<CatenaryLineConfig>& lines,
-                                 const meshes::Water& water)
-    : structure_(structure) {
-  for (const auto& l : lines) {
-    if (!std::isfinite(water.depth)) {
-      throw meshes::InputError(
-          fmt::format("{}: a catenary mooring needs a seabed: give the water a finite depth", l.where));
+namespace {
+
+/// No line stays linear-elastic past this strain (fibre ropes break near it; chain and wire far
+/// below): a line that would have to stretch more cannot reach.
+constexpr double kStrainLimit = 0.2;
+
+}  // namespace
+
+CatenaryMooring::CatenaryMooring(const Structure& structure, const MooringSystem& system, const meshes::Water& water)
+    : structure_(structure), system_(system), depth_(water.depth) {
+  if (!std::isfinite(water.depth)) {
+    throw meshes::InputError(
+        fmt::format("{}: a catenary mooring needs a seabed: give the water a finite depth", system.source));
+  }
+  system.validate(water.depth);
+  int connects = 0;
+  for (const auto& p : system.points) {
+    if (p.kind == MooringPoint::Kind::Fixed && std::abs(p.position.z() + water.depth) > 1e-6 * water.depth) {
+      throw meshes::InputError(fmt::format(
+          "{}: fixed point '{}' must lie on the seabed (z = -{} m), not at z = {} m (a point in the water "
+          "is a connect point)",
+          p.where, p.name, water.depth, p.position.z()));
     }
-    if (std::abs(l.anchor.z() + water.depth) > 1e-6 * water.depth) {
-      throw meshes::InputError(fmt::format("{}: the anchor must lie on the seabed (z = −{} m), not at z = {} m",
-                                           l.where, water.depth, l.anchor.z()));
+    const bool connect = p.kind == MooringPoint::Kind::Connect;
+    connect_index_.push_back(connect ? connects++ : -1);
+    if (connect) {
+      connect_weight_.push_back(water.gravity * (water.density * p.volume - p.mass) * Eigen::Vector3d::UnitZ());
     }
-    if (!(l.fairlead.z() > l.anchor.z()))
-      throw meshes::InputError(fmt::format("{}: the fairlead must be above the anchor", l.where));
+  }
+  for (const auto& l : system.lines) {
+    const auto& t = system.types[static_cast<std::size_t>(l.type)];
     // The weight in water per length: gravity less the buoyancy of the line's displaced volume.
     const double weight =
-        water.gravity * (l.mass_per_length - water.density * std::numbers::pi * l.diameter * l.diameter / 4.0);
-    if (!(weight > 0.0))
-      throw meshes::InputError(fmt::format("{}: the line floats (its weight in water is {:.4g} N/m)", l.where, weight));
-    lines_.push_back({{l.length, weight, l.ea, l.seabed_friction, true}, l.anchor, l.fairlead, l.where});
+        water.gravity * (t.mass_per_length - water.density * std::numbers::pi * t.diameter * t.diameter / 4.0);
+    if (!(weight > 0.0)) {
+      throw meshes::InputError(
+          fmt::format("{}: {} floats (its weight in water is {:.4g} N/m)", l.where, l.name, weight));
+    }
+    lines_.push_back({l.name, l.where, {l.length, weight, t.ea, t.seabed_friction, true}, l.from, l.to});
   }
 }
 
-std::vector<CatenarySolution> CatenaryMooring::solve(const Context& c, const std::vector<CatenarySolution>* guesses,
-                                                     Loads* loads) const {
+CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Vector3d& from,
+                                                  const Eigen::Vector3d& to, const CatenarySolution* guess) const {
+  const auto& line = lines_[k];
+  Ends out;
+  out.to_is_upper = to.z() >= from.z();
+  const Eigen::Vector3d& lower = out.to_is_upper ? from : to;
+  const Eigen::Vector3d d = (out.to_is_upper ? to : from) - lower;
+  CatenaryLine catenary = line.catenary;
+  catenary.anchored_on_seabed =
+      system_.points[static_cast<std::size_t>(out.to_is_upper ? line.from : line.to)].kind == MooringPoint::Kind::Fixed;
+  if (d.norm() > (1.0 + kStrainLimit) * catenary.length) {
+    throw meshes::Error(fmt::format(
+        "{} ({} m) cannot reach between its points {:.1f} m apart: it would stretch {:.0f} %, beyond the {:.0f} % "
+        "that any line stays elastic",
+        line.name, catenary.length, d.norm(), 100.0 * (d.norm() / catenary.length - 1.0), 100.0 * kStrainLimit));
+  }
+  const double l = std::hypot(d.x(), d.y());
+  out.direction = l > 0.0 ? Eigen::Vector3d(d.x() / l, d.y() / l, 0.0) : Eigen::Vector3d::UnitX();
+  std::optional<Eigen::Vector2d> start;
+  if (guess) start = Eigen::Vector2d(guess->horizontal, guess->vertical);
+  out.solution = solve_catenary(catenary, l, std::max(d.z(), 0.0), start);
+  const auto& s = out.solution;
+  const Eigen::Vector3d& e = out.direction;
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d on_upper = -s.horizontal * e - s.vertical * z;
+  const Eigen::Vector3d on_lower = s.anchor_horizontal * e + s.anchor_vertical * z;
+  out.on_to = out.to_is_upper ? on_upper : on_lower;
+  out.on_from = out.to_is_upper ? on_lower : on_upper;
+  // ∂(H e + V ẑ)/∂(upper end): the in-plane stiffness along e and ẑ, and H/l across (the line turns).
+  const Eigen::Matrix2d& K = s.stiffness;
+  const double across = l > 0.0 ? s.horizontal / l : K(0, 0);
+  const Eigen::Matrix3d horizontal = Eigen::Vector3d(1.0, 1.0, 0.0).asDiagonal();
+  out.stiffness = K(0, 0) * e * e.transpose() + across * (horizontal - e * e.transpose()) + K(0, 1) * e * z.transpose() +
+                  K(1, 0) * z * e.transpose() + K(1, 1) * z * z.transpose();
+  return out;
+}
+
+std::string CatenaryMooring::offset_text(const Context& c) const {
   const auto& p = c.platform();
-  std::vector<CatenarySolution> out;
-  for (std::size_t k = 0; k < lines_.size(); ++k) {
-    const auto& line = lines_[k];
-    const Eigen::Vector3d arm = p.arm(line.fairlead);
-    const Eigen::Vector3d fairlead = p.reference + p.translation + arm;
-    const Eigen::Vector3d span = fairlead - line.anchor;
-    const double l = std::hypot(span.x(), span.y());
-    std::optional<Eigen::Vector2d> guess;
-    if (guesses && guesses->size() == lines_.size())
-      guess = Eigen::Vector2d((*guesses)[k].horizontal, (*guesses)[k].vertical);
-    try {
-      out.push_back(solve_catenary(line.catenary, l, span.z(), guess));
-    } catch (const meshes::Error& e) {
-      throw meshes::Error(fmt::format("{} at t = {:.4g} s: {}", line.where, c.t, e.what()));
+  std::string text = fmt::format("t = {:.4g} s, platform offset ({:.3g}, {:.3g}, {:.3g}) m", c.t, p.translation.x(),
+                                 p.translation.y(), p.translation.z());
+  if (c.q.size() >= 6) {
+    const double deg = 180.0 / std::numbers::pi;
+    text += fmt::format(", ({:.3g}, {:.3g}, {:.3g}) deg", c.q[3] * deg, c.q[4] * deg, c.q[5] * deg);
+  }
+  return text;
+}
+
+CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* guess, Loads* loads) const {
+  const auto& platform = c.platform();
+  const std::size_t n_connect = connect_weight_.size();
+  std::vector<Eigen::Vector3d> position(system_.points.size());
+  std::vector<std::size_t> connect_point;
+  for (std::size_t i = 0; i < system_.points.size(); ++i) {
+    const auto& p = system_.points[i];
+    if (p.kind == MooringPoint::Kind::Vessel) {
+      position[i] = platform.reference + platform.translation + platform.arm(p.position);
+    } else if (p.kind == MooringPoint::Kind::Connect) {
+      const auto j = static_cast<std::size_t>(connect_index_[i]);
+      position[i] = guess && guess->connects.size() == n_connect ? guess->connects[j] : p.position;
+      connect_point.push_back(i);
+    } else {
+      position[i] = p.position;
     }
-    if (!loads) continue;
-    // The line pulls the fairlead toward the anchor horizontally and down by V.
-    const Eigen::Vector3d force(-out.back().horizontal * span.x() / l, -out.back().horizontal * span.y() / l,
-                                -out.back().vertical);
-    loads->add_platform_wrench(force, arm.cross(force));
+  }
+  Solved out;
+  out.lines.resize(lines_.size());
+  std::vector<Ends> ends(lines_.size());
+  const bool warm = guess && guess->lines.size() == lines_.size();
+  // Every line at the current positions; the residual force on each connect point and its Jacobian.
+  const auto evaluate = [&](Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian) {
+    residual = Eigen::VectorXd::Zero(3 * Eigen::Index(n_connect));
+    for (std::size_t j = 0; j < n_connect; ++j) residual.segment<3>(3 * Eigen::Index(j)) = connect_weight_[j];
+    if (jacobian) jacobian->setZero(residual.size(), residual.size());
+    for (std::size_t k = 0; k < lines_.size(); ++k) {
+      const auto& line = lines_[k];
+      const auto from = static_cast<std::size_t>(line.from), to = static_cast<std::size_t>(line.to);
+      try {
+        ends[k] = solve_line(k, position[from], position[to], warm ? &guess->lines[k] : nullptr);
+      } catch (const meshes::Error& e) {
+        throw meshes::Error(fmt::format("{}: {} at {}: {}", line.where, line.name, offset_text(c), e.what()));
+      }
+      const std::array<std::pair<std::size_t, const Eigen::Vector3d*>, 2> both{
+          {{from, &ends[k].on_from}, {to, &ends[k].on_to}}};
+      for (const auto& [point, force] : both) {
+        if (connect_index_[point] >= 0) residual.segment<3>(3 * connect_index_[point]) += *force;
+      }
+      if (!jacobian) continue;
+      // The force on the upper end changes by −K d(upper − lower); the lower end's by the opposite,
+      // exactly for a suspended line (a lower end on the seabed is a fixed point, never a connect).
+      const std::size_t upper = ends[k].to_is_upper ? to : from, lower = ends[k].to_is_upper ? from : to;
+      const Eigen::Matrix3d& K = ends[k].stiffness;
+      const int u = connect_index_[upper], w = connect_index_[lower];
+      if (u >= 0) jacobian->block<3, 3>(3 * u, 3 * u) -= K;
+      if (u >= 0 && w >= 0) jacobian->block<3, 3>(3 * u, 3 * w) += K;
+      if (w >= 0) jacobian->block<3, 3>(3 * w, 3 * w) -= K;
+      if (w >= 0 && u >= 0) jacobian->block<3, 3>(3 * w, 3 * u) += K;
+    }
+  };
+  Eigen::VectorXd residual;
+  if (n_connect == 0) {
+    evaluate(residual, nullptr);
+  } else {
+    double scale = 0.0;  // the forces the connect points balance
+    for (const auto& l : lines_) scale = std::max(scale, l.catenary.weight * l.catenary.length);
+    for (const auto& w : connect_weight_) scale = std::max(scale, w.norm());
+    Eigen::MatrixXd jacobian;
+    evaluate(residual, &jacobian);
+    int iteration = 0;
+    for (; residual.lpNorm<Eigen::Infinity>() > 1e-9 * scale; ++iteration) {
+      if (iteration == 60 || !residual.allFinite()) {
+        throw meshes::Error(fmt::format("{}: the connect points find no equilibrium at {} (force left {:.3g} N)",
+                                        system_.source, offset_text(c), residual.lpNorm<Eigen::Infinity>()));
+      }
+      const Eigen::VectorXd step = jacobian.fullPivLu().solve(-residual);
+      const auto start = position;
+      const double before = residual.norm();
+      // Backtrack while a step raises the unbalanced force (a line passing through slack).
+      for (double fraction = 1.0;; fraction *= 0.5) {
+        for (std::size_t j = 0; j < n_connect; ++j)
+          position[connect_point[j]] = start[connect_point[j]] + fraction * step.segment<3>(3 * Eigen::Index(j));
+        try {
+          evaluate(residual, &jacobian);
+          if (residual.norm() < before || fraction < 1e-3) break;
+        } catch (const meshes::Error&) {
+          if (fraction < 1e-3) throw;
+        }
+      }
+    }
+  }
+  for (std::size_t k = 0; k < lines_.size(); ++k) {
+    out.lines[k] = ends[k].solution;
+    out.to_tension.push_back(ends[k].on_to.norm());
+    out.from_tension.push_back(ends[k].on_from.norm());
+  }
+  for (const std::size_t i : connect_point) out.connects.push_back(position[i]);
+  if (loads) {
+    for (std::size_t k = 0; k < lines_.size(); ++k) {
+      const std::array<std::pair<int, const Eigen::Vector3d*>, 2> both{
+          {{lines_[k].from, &ends[k].on_from}, {lines_[k].to, &ends[k].on_to}}};
+      for (const auto& [point, force] : both) {
+        const auto& p = system_.points[static_cast<std::size_t>(point)];
+        if (p.kind != MooringPoint::Kind::Vessel) continue;
+        const Eigen::Vector3d arm = platform.arm(p.position);
+        loads->add_platform_wrench(*force, arm.cross(*force));
+      }
+    }
   }
   return out;
 }
@@ -63,54 +207,90 @@ std::vector<CatenarySolution> CatenaryMooring::solve(const Context& c, const std
 std::any CatenaryMooring::initial_discrete_state(const Context& c) const { return solve(c, nullptr, nullptr); }
 
 void CatenaryMooring::update(const Context& c, std::any& discrete) const {
-  auto& held = std::any_cast<std::vector<CatenarySolution>&>(discrete);
+  auto& held = std::any_cast<Solved&>(discrete);
   held = solve(c, &held, nullptr);
 }
 
 void CatenaryMooring::add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const std::any& discrete,
                                 Loads& loads, Eigen::Ref<Eigen::VectorXd>, std::vector<double>&) const {
-  solve(c, std::any_cast<std::vector<CatenarySolution>>(&discrete), &loads);
+  solve(c, std::any_cast<Solved>(&discrete), &loads);
 }
 
-Eigen::VectorXd CatenaryMooring::force_at(const Eigen::VectorXd& q,
-                                          const std::vector<CatenarySolution>* guesses) const {
+Eigen::VectorXd CatenaryMooring::force_at(const Eigen::VectorXd& q, const Solved* guess) const {
   const Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
   const Context c(0.0, q, v, structure_);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(q.size());
   Loads loads(f, c);
-  solve(c, guesses, &loads);
+  solve(c, guess, &loads);
   return f;
 }
 
-void CatenaryMooring::add_linear(double, LinearModel& m) const {
-  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(m.stiffness.rows());
-  const Eigen::VectorXd v = rest;
-  const auto at_rest = solve(Context(0.0, rest, v, structure_), nullptr, nullptr);
-  for (int j = 0; j < 6; ++j) {
+Eigen::MatrixXd CatenaryMooring::stiffness_at(const Eigen::VectorXd& q) const {
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
+  const Solved at = solve(Context(0.0, q, v, structure_), nullptr, nullptr);
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(q.size(), q.size());
+  for (int j = 0; j < std::min<int>(6, static_cast<int>(q.size())); ++j) {
     const double h = j < 3 ? 1e-3 : 1e-5;  // m, rad
-    Eigen::VectorXd q = rest;
-    q[j] = h;
-    const Eigen::VectorXd plus = force_at(q, &at_rest);
-    q[j] = -h;
-    m.stiffness.col(j) -= (plus - force_at(q, &at_rest)) / (2.0 * h);
+    Eigen::VectorXd shifted = q;
+    shifted[j] = q[j] + h;
+    const Eigen::VectorXd plus = force_at(shifted, &at);
+    shifted[j] = q[j] - h;
+    k.col(j) = -(plus - force_at(shifted, &at)) / (2.0 * h);
   }
+  return k;
+}
+
+void CatenaryMooring::add_linear(double, LinearModel& m) const {
+  m.stiffness += stiffness_at(Eigen::VectorXd::Zero(m.stiffness.rows()));
+}
+
+std::vector<CatenaryLineReport> CatenaryMooring::report(const Eigen::VectorXd& q, int nodes) const {
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
+  const Context c(0.0, q, v, structure_);
+  const Solved solved = solve(c, nullptr, nullptr);
+  // The ends' positions again (the connect points as solved) for the shapes.
+  const auto& platform = c.platform();
+  const auto position = [&](int point) -> Eigen::Vector3d {
+    const auto& p = system_.points[static_cast<std::size_t>(point)];
+    if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+    if (p.kind == MooringPoint::Kind::Connect) return solved.connects[static_cast<std::size_t>(connect_index_[point])];
+    return p.position;
+  };
+  std::vector<CatenaryLineReport> out;
+  for (std::size_t k = 0; k < lines_.size(); ++k) {
+    const auto ends = solve_line(k, position(lines_[k].from), position(lines_[k].to), &solved.lines[k]);
+    const auto& s = ends.solution;
+    CatenaryLineReport r{lines_[k].name, ends.on_to.norm(), ends.on_from.norm(), s.horizontal, s.vertical,
+                         s.seabed_length, {}};
+    CatenaryLine catenary = lines_[k].catenary;
+    catenary.anchored_on_seabed = s.seabed_length > 0.0 || s.slack;
+    const Eigen::Vector3d lower = ends.to_is_upper ? position(lines_[k].from) : position(lines_[k].to);
+    for (int i = 0; i <= nodes && nodes > 0; ++i) {
+      const double along = catenary.length * (ends.to_is_upper ? i : nodes - i) / nodes;
+      const Eigen::Vector2d xz = catenary_profile(catenary, s, along);
+      r.shape.push_back(lower + xz[0] * ends.direction + xz[1] * Eigen::Vector3d::UnitZ());
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::vector<ChannelInfo> CatenaryMooring::channels() const {
   std::vector<ChannelInfo> out;
   for (std::size_t k = 0; k < lines_.size(); ++k) {
-    out.push_back({fmt::format("FAIRTEN{}", k + 1), "N", fmt::format("tension of line {} at its fairlead", k + 1)});
-    out.push_back({fmt::format("ANCHTEN{}", k + 1), "N", fmt::format("tension of line {} at its anchor", k + 1)});
+    out.push_back({fmt::format("FAIRTEN{}", k + 1), "N", fmt::format("tension of {} at its end 'to'", lines_[k].name)});
+    out.push_back(
+        {fmt::format("ANCHTEN{}", k + 1), "N", fmt::format("tension of {} at its end 'from'", lines_[k].name)});
   }
   return out;
 }
 
 void CatenaryMooring::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const std::any& discrete,
                               Eigen::Ref<Eigen::VectorXd> values) const {
-  const auto lines = solve(c, std::any_cast<std::vector<CatenarySolution>>(&discrete), nullptr);
-  for (std::size_t k = 0; k < lines.size(); ++k) {
-    values[Eigen::Index(2 * k)] = std::hypot(lines[k].horizontal, lines[k].vertical);
-    values[Eigen::Index(2 * k + 1)] = std::hypot(lines[k].anchor_horizontal, lines[k].anchor_vertical);
+  const Solved solved = solve(c, std::any_cast<Solved>(&discrete), nullptr);
+  for (std::size_t k = 0; k < lines_.size(); ++k) {
+    values[Eigen::Index(2 * k)] = solved.to_tension[k];
+    values[Eigen::Index(2 * k + 1)] = solved.from_tension[k];
   }
 }
 

@@ -22,6 +22,10 @@ struct CatenarySolution {
   double vertical = 0.0;    ///< V at the fairlead, N (> 0: the line pulls it down)
   /// ∂(l, h)/∂(H, V) at the solution (m/N); its inverse is the in-plane stiffness ∂(H, V)/∂(l, h).
   Eigen::Matrix2d jacobian = Eigen::Matrix2d::Zero();
+  /// ∂(H, V)/∂(l, h) (N/m): the inverse of `jacobian`, or for a slack line only ∂V/∂h.
+  Eigen::Matrix2d stiffness = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d span = Eigen::Vector2d::Zero();  ///< (l, h) solved for, m
+  bool slack = false;              ///< L shape: hanging straight down, the rest on the seabed, H = 0
   double seabed_length = 0.0;      ///< unstretched length resting on the seabed, m
   double anchor_horizontal = 0.0;  ///< N
   double anchor_vertical = 0.0;    ///< N (> 0: the line pulls the anchor up)
@@ -35,10 +39,15 @@ struct CatenarySpan {
 };
 CatenarySpan catenary_span(const CatenaryLine& line, double horizontal, double vertical);
 
-/// (H, V) for the horizontal span l > 0 and the height h ≥ 0 of the fairlead above the lower end;
-/// `guess` warm-starts Newton (else the λ₀ guess of Peyrot & Goulois). A Error when Newton does not
-/// converge or the line is slack to an L shape (H = 0), which the equations cannot hold.
+/// (H, V) for the horizontal span l ≥ 0 and the height h ≥ 0 of the fairlead above the lower end;
+/// `guess` warm-starts Newton (else the λ₀ guess of Peyrot & Goulois). A line on the seabed with
+/// more length than the span needs is slack (an L shape: H = 0, the hanging part's weight); a
+/// suspended line with l ≈ 0 hangs vertically. A Error when Newton does not converge.
 CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h,
                                 std::optional<Eigen::Vector2d> guess = {});
+
+/// The point of the line at unstretched arc length s ∈ [0, L] from its lower end: (horizontal
+/// distance from the lower end, height above it), m.
+Eigen::Vector2d catenary_profile(const CatenaryLine& line, const CatenarySolution& solution, double s);
 
 }  // namespace tdsim
