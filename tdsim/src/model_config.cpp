@@ -224,15 +224,28 @@ Pto parse_pto(const ConfigNode& node) {
 /// copied `repeat.count` times about the platform's z axis by `repeat.angle_deg` (copy k > 1 of a
 /// point or line named n is named "n/k").
 MooringSystem parse_mooring_system(const ConfigNode& node) {
-  node.allow_only({"type", "line_types", "points", "lines", "repeat"});
+  node.allow_only({"type", "line_types", "points", "lines", "repeat", "solver"});
   MooringSystem base;
   base.source = node.where();
+  if (const auto o = node.optional_child("solver")) {
+    o->allow_only({"dt", "seabed_stiffness", "seabed_damping", "settle_duration", "settle_check", "settle_drag_scale",
+                   "settle_threshold", "wave_kinematics"});
+    auto& l = base.lumped;
+    if (o->has("dt")) l.dt = o->positive("dt");
+    l.seabed_stiffness = non_negative_or(*o, "seabed_stiffness", l.seabed_stiffness);
+    l.seabed_damping = non_negative_or(*o, "seabed_damping", l.seabed_damping);
+    l.settle_duration = non_negative_or(*o, "settle_duration", l.settle_duration);
+    if (o->has("settle_check")) l.settle_check = o->positive("settle_check");
+    if (o->has("settle_drag_scale")) l.settle_drag_scale = o->positive("settle_drag_scale");
+    if (o->has("settle_threshold")) l.settle_threshold = o->positive("settle_threshold");
+    l.wave_kinematics = o->boolean_or("wave_kinematics", l.wave_kinematics);
+  }
   std::map<std::string, int> types, points;
   const auto line_types = node.child("line_types");
   for (const auto& name : line_types.keys()) {
     const auto t = line_types.child(name);
-    t.allow_only({"diameter", "mass_per_length", "ea", "seabed_friction", "cdn", "cdt", "can", "cat",
-                  "internal_damping"});
+    t.allow_only(
+        {"diameter", "mass_per_length", "ea", "seabed_friction", "cdn", "cdt", "can", "cat", "internal_damping"});
     MooringLineType type{name,
                          t.positive("diameter"),
                          t.positive("mass_per_length"),

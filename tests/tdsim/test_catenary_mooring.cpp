@@ -3,9 +3,8 @@
 // is the pretension 1.607e6 N, and their linearisation is the published 6×6 stiffness; in the model
 // file, `mooring: {type: catenary}` with `repeat` gives the same static equilibrium and natural periods
 // as the linear mooring.
-#include <gtest/gtest.h>
-
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -107,6 +106,7 @@ TEST(CatenaryMooring, AnAnchorOffTheSeabedIsRefused) {
     const tdsim::CatenaryMooring mooring(structure, lines, meshes::Water{320.0, 1025.0, 9.80665});
     ADD_FAILURE();
   } catch (const meshes::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fixed point 'anchor 2' must lie on the seabed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fixed point 'anchor 2' must lie on the seabed"), std::string::npos)
+        << e.what();
   }
 }

@@ -55,8 +55,8 @@ CatenarySolution vertical_or_slack(const CatenaryLine& line, double l, double h,
   // Suspended and vertical: h = L + (V L − w L²/2)/EA; l = H (∫ds/T + L/EA) for small H.
   const double v = ea * (h - L) / L + 0.5 * w * L, v_low = v - w * L;
   if (!(v_low > 0.0)) {
-    throw meshes::Error(fmt::format(
-        "catenary: the vertical line is slack ({} m long between two points {} m apart)", L, h));
+    throw meshes::Error(
+        fmt::format("catenary: the vertical line is slack ({} m long between two points {} m apart)", L, h));
   }
   const double compliance = std::log(v / v_low) / w + L / ea;
   out.horizontal = l / compliance;
@@ -142,7 +142,8 @@ Eigen::Vector2d catenary_profile(const CatenaryLine& line, const CatenarySolutio
   };
   if (s <= lb) return {seabed(s), 0.0};
   const double p = s - lb, b = w * p / H;
-  return {seabed(lb) + H / w * std::asinh(b) + H * p / ea, H / w * (std::sqrt(1.0 + b * b) - 1.0) + w * p * p / (2.0 * ea)};
+  return {seabed(lb) + H / w * std::asinh(b) + H * p / ea,
+          H / w * (std::sqrt(1.0 + b * b) - 1.0) + w * p * p / (2.0 * ea)};
 }
 
 }  // namespace tdsim

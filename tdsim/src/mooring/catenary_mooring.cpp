@@ -29,10 +29,10 @@ CatenaryMooring::CatenaryMooring(const Structure& structure, const MooringSystem
   int connects = 0;
   for (const auto& p : system.points) {
     if (p.kind == MooringPoint::Kind::Fixed && std::abs(p.position.z() + water.depth) > 1e-6 * water.depth) {
-      throw meshes::InputError(fmt::format(
-          "{}: fixed point '{}' must lie on the seabed (z = -{} m), not at z = {} m (a point in the water "
-          "is a connect point)",
-          p.where, p.name, water.depth, p.position.z()));
+      throw meshes::InputError(
+          fmt::format("{}: fixed point '{}' must lie on the seabed (z = -{} m), not at z = {} m (a point in the water "
+                      "is a connect point)",
+                      p.where, p.name, water.depth, p.position.z()));
     }
     const bool connect = p.kind == MooringPoint::Kind::Connect;
     connect_index_.push_back(connect ? connects++ : -1);
@@ -53,8 +53,8 @@ CatenaryMooring::CatenaryMooring(const Structure& structure, const MooringSystem
   }
 }
 
-CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Vector3d& from,
-                                                  const Eigen::Vector3d& to, const CatenarySolution* guess) const {
+CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                                  const CatenarySolution* guess) const {
   const auto& line = lines_[k];
   Ends out;
   out.to_is_upper = to.z() >= from.z();
@@ -85,8 +85,8 @@ CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Ve
   const Eigen::Matrix2d& K = s.stiffness;
   const double across = l > 0.0 ? s.horizontal / l : K(0, 0);
   const Eigen::Matrix3d horizontal = Eigen::Vector3d(1.0, 1.0, 0.0).asDiagonal();
-  out.stiffness = K(0, 0) * e * e.transpose() + across * (horizontal - e * e.transpose()) + K(0, 1) * e * z.transpose() +
-                  K(1, 0) * z * e.transpose() + K(1, 1) * z * z.transpose();
+  out.stiffness = K(0, 0) * e * e.transpose() + across * (horizontal - e * e.transpose()) +
+                  K(0, 1) * e * z.transpose() + K(1, 0) * z * e.transpose() + K(1, 1) * z * z.transpose();
   return out;
 }
 
@@ -252,7 +252,8 @@ std::vector<CatenaryLineReport> CatenaryMooring::report(const Eigen::VectorXd& q
   const auto& platform = c.platform();
   const auto position = [&](int point) -> Eigen::Vector3d {
     const auto& p = system_.points[static_cast<std::size_t>(point)];
-    if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+    if (p.kind == MooringPoint::Kind::Vessel)
+      return platform.reference + platform.translation + platform.arm(p.position);
     if (p.kind == MooringPoint::Kind::Connect) return solved.connects[static_cast<std::size_t>(connect_index_[point])];
     return p.position;
   };
@@ -260,8 +261,8 @@ std::vector<CatenaryLineReport> CatenaryMooring::report(const Eigen::VectorXd& q
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const auto ends = solve_line(k, position(lines_[k].from), position(lines_[k].to), &solved.lines[k]);
     const auto& s = ends.solution;
-    CatenaryLineReport r{lines_[k].name, ends.on_to.norm(), ends.on_from.norm(), s.horizontal, s.vertical,
-                         s.seabed_length, {}};
+    CatenaryLineReport r{
+        lines_[k].name, ends.on_to.norm(), ends.on_from.norm(), s.horizontal, s.vertical, s.seabed_length, {}};
     CatenaryLine catenary = lines_[k].catenary;
     catenary.anchored_on_seabed = s.seabed_length > 0.0 || s.slack;
     const Eigen::Vector3d lower = ends.to_is_upper ? position(lines_[k].from) : position(lines_[k].to);

@@ -23,7 +23,8 @@ void MooringSystem::validate(double seabed_depth) const {
   }
   std::vector<int> held(points.size(), 0);
   for (const auto& l : lines) {
-    if (l.type < 0 || l.type >= static_cast<int>(types.size())) fail(l.where, fmt::format("{}: no such line type", l.name));
+    if (l.type < 0 || l.type >= static_cast<int>(types.size()))
+      fail(l.where, fmt::format("{}: no such line type", l.name));
     const int n = static_cast<int>(points.size());
     if (l.from < 0 || l.from >= n || l.to < 0 || l.to >= n) fail(l.where, fmt::format("{}: no such point", l.name));
     if (l.from == l.to) fail(l.where, fmt::format("{} starts and ends at the same point", l.name));
@@ -40,8 +41,8 @@ void MooringSystem::validate(double seabed_depth) const {
     if (p.kind != MooringPoint::Kind::Vessel && p.position.z() > 0.0)
       fail(p.where, fmt::format("point '{}' is above the water line (z = {} m)", p.name, p.position.z()));
     if (p.position.z() < -seabed_depth * (1.0 + 1e-9))
-      fail(p.where, fmt::format("point '{}' is below the seabed (z = {} m, the depth is {} m)", p.name,
-                                p.position.z(), seabed_depth));
+      fail(p.where, fmt::format("point '{}' is below the seabed (z = {} m, the depth is {} m)", p.name, p.position.z(),
+                                seabed_depth));
     if (p.kind == MooringPoint::Kind::Connect && held[i] == 0)
       fail(p.where, fmt::format("connect point '{}' is held by no line", p.name));
     if (p.kind == MooringPoint::Kind::Connect && !(p.mass >= 0.0 && p.volume >= 0.0))

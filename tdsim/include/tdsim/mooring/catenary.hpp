@@ -25,10 +25,10 @@ struct CatenarySolution {
   /// ∂(H, V)/∂(l, h) (N/m): the inverse of `jacobian`, or for a slack line only ∂V/∂h.
   Eigen::Matrix2d stiffness = Eigen::Matrix2d::Zero();
   Eigen::Vector2d span = Eigen::Vector2d::Zero();  ///< (l, h) solved for, m
-  bool slack = false;              ///< L shape: hanging straight down, the rest on the seabed, H = 0
-  double seabed_length = 0.0;      ///< unstretched length resting on the seabed, m
-  double anchor_horizontal = 0.0;  ///< N
-  double anchor_vertical = 0.0;    ///< N (> 0: the line pulls the anchor up)
+  bool slack = false;                              ///< L shape: hanging straight down, the rest on the seabed, H = 0
+  double seabed_length = 0.0;                      ///< unstretched length resting on the seabed, m
+  double anchor_horizontal = 0.0;                  ///< N
+  double anchor_vertical = 0.0;                    ///< N (> 0: the line pulls the anchor up)
   int iterations = 0;
 };
 

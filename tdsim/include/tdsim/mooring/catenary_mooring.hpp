@@ -76,7 +76,7 @@ class CatenaryMooring final : public Component {
   const Structure& structure_;
   MooringSystem system_;
   std::vector<Line> lines_;
-  std::vector<int> connect_index_;  ///< per point: its index among the connect points, or −1
+  std::vector<int> connect_index_;               ///< per point: its index among the connect points, or −1
   std::vector<Eigen::Vector3d> connect_weight_;  ///< per connect point: buoyancy less weight, N
   double depth_;
 };

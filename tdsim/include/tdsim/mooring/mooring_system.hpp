@@ -44,10 +44,23 @@ struct MooringLine {
   std::string where;
 };
 
+/// The lumped-mass model's numerics, as MoorDyn's "solver options" (its defaults).
+struct LumpedOptions {
+  double dt = 0.001;                ///< the lines' own time step, s (dtM)
+  double seabed_stiffness = 3e6;    ///< Pa/m (kbot): per unit contact area (segment length × diameter)
+  double seabed_damping = 3e5;      ///< Pa s/m (cbot)
+  double settle_duration = 60.0;    ///< the longest settling before t = 0, s (TmaxIC)
+  double settle_check = 1.0;        ///< s between convergence checks while settling (dtIC)
+  double settle_drag_scale = 4.0;   ///< drag multiplier while settling (CdScaleIC)
+  double settle_threshold = 0.001;  ///< relative change of the fairlead tensions that ends settling (threshIC)
+  bool wave_kinematics = true;      ///< drag and added mass on the velocity relative to the sea's waves
+};
+
 struct MooringSystem {
   std::vector<MooringLineType> types;
   std::vector<MooringPoint> points;
   std::vector<MooringLine> lines;
+  LumpedOptions lumped;
   std::string source;  ///< the file (or model file) it came from, for messages
 
   /// InputError naming the line, point or key unless the numbers can make a mooring: positive
