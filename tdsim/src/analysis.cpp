@@ -18,8 +18,13 @@ namespace {
 constexpr double pi = std::numbers::pi;
 }
 
-Eigen::VectorXcd response_amplitude(const System& system, double omega) {
-  const LinearModel m = system.linearize(omega);
+Eigen::VectorXd linearisation_point(const System& system) {
+  if (system.config().mooring.type == Mooring::Type::Linear) return Eigen::VectorXd::Zero(system.dof_count());
+  return static_equilibrium(system).offsets;
+}
+
+Eigen::VectorXcd response_amplitude(const System& system, double omega, const Eigen::VectorXd& about) {
+  const LinearModel m = system.linearize(omega, about.size() ? about : linearisation_point(system));
   const std::complex<double> i(0.0, 1.0);
   const Eigen::MatrixXcd impedance = (-omega * omega * m.mass + m.stiffness).cast<std::complex<double>>() +
                                      i * omega * m.damping.cast<std::complex<double>>();
@@ -167,8 +172,9 @@ std::vector<EigenMode> eigen_analysis(const System& system) {
     Eigen::MatrixXd shapes;  ///< columns mass-normalised: φᵀ (M + A(ω)) φ = 1
     Eigen::MatrixXd mass;
   };
+  const Eigen::VectorXd about = linearisation_point(system);
   const auto modes_at = [&](double omega) {
-    const LinearModel m = system.linearize(omega);
+    const LinearModel m = system.linearize(omega, about);
     const Eigen::EigenSolver<Eigen::MatrixXd> solver(m.mass.lu().solve(m.stiffness));
     Modes out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(n, n), m.mass};
     for (int k = 0; k < n; ++k) {

@@ -59,7 +59,8 @@ Components build_components(const ModelConfig& config, const Structure& structur
   if (config.mooring.type == Mooring::Type::Catenary) {
     list.push_back(std::make_unique<CatenaryMooring>(structure, config.mooring.system, config.substructure.water));
   } else if (config.mooring.type == Mooring::Type::Lumped) {
-    throw meshes::InputError(fmt::format("{}: lumped-mass mooring lines are not built yet", config.mooring.system.source));
+    throw meshes::InputError(
+        fmt::format("{}: lumped-mass mooring lines are not built yet", config.mooring.system.source));
   }
   Eigen::VectorXd mooring_force = Eigen::VectorXd::Zero(n);
   for (const auto& e : config.mooring.force.entries) mooring_force[structure.dof_index(e.row, e.where)] += e.value;

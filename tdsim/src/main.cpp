@@ -16,6 +16,7 @@
 #include "meshes/json.hpp"
 #include "tdsim/analysis.hpp"
 #include "tdsim/model_config.hpp"
+#include "tdsim/mooring/catenary_mooring.hpp"
 #include "tdsim/simulation.hpp"
 #include "tdsim/system.hpp"
 
@@ -62,6 +63,26 @@ void print_notes(const tdsim::System& system, bool quiet) {
   for (const auto& note : system.notes()) fmt::print(stderr, "tdsim: {}\n", note);
 }
 
+/// `<out>.lines/lines_<k>.vtk` per shape time and `<out>.lines.pvd` that lists them for ParaView.
+void write_line_shapes(meshes::AtomicOutputs& outputs, const std::filesystem::path& out,
+                       const tdsim::RunResult& result) {
+  auto directory = out;
+  directory.replace_extension(".lines");
+  std::filesystem::create_directories(directory);
+  std::vector<std::string> files;
+  std::vector<double> times;
+  for (std::size_t k = 0; k < result.shapes.size(); ++k) {
+    const auto& [t, lines] = result.shapes[k];
+    files.push_back((directory.filename() / fmt::format("lines_{:06d}.vtk", k)).string());
+    times.push_back(t);
+    outputs.write(directory.parent_path() / files.back(),
+                  [&](std::ostream& o) { tdsim::write_shapes_vtk(o, lines, t); });
+  }
+  auto collection = out;
+  collection.replace_extension(".lines.pvd");
+  outputs.write(collection, [&](std::ostream& o) { tdsim::write_shapes_collection(o, files, times); });
+}
+
 int run(const Common& c) {
   const auto config = tdsim::load_model_config(c.model, c.overrides);
   const tdsim::System system(config);
@@ -73,6 +94,7 @@ int run(const Common& c) {
   outputs.write(config.output.file, [&](std::ostream& o) { tdsim::write_out(o, system, result); });
   outputs.write(statistics_path(config.output.file),
                 [&](std::ostream& o) { tdsim::write_statistics(o, system, result, options.discard); });
+  if (!result.shapes.empty()) write_line_shapes(outputs, config.output.file, result);
   outputs.commit();
   const double speed = result.steps / result.wall_seconds;
   const double wave_memory_mb = static_cast<double>(system.waves().sampled_bytes()) / (1024.0 * 1024.0);
@@ -106,22 +128,72 @@ tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
   return config;
 }
 
-int run_static(const Common& c) {
+/// The mooring lines (catenary or lumped: their quasi-static form) at the offsets q: each line's
+/// tensions and the 6×6 stiffness of the platform's DOFs, in the JSON and as a table.
+void print_mooring(const tdsim::System& system, const Eigen::VectorXd& q, meshes::JsonWriter* j) {
+  const auto& config = system.config();
+  if (config.mooring.type == tdsim::Mooring::Type::Linear) return;
+  const tdsim::CatenaryMooring mooring(system.structure(), config.mooring.system, config.substructure.water);
+  const auto lines = mooring.report(q);
+  const Eigen::MatrixXd k = mooring.stiffness_at(q).topLeftCorner(6, 6);
+  if (j) {
+    j->key("lines").begin_array();
+    for (const auto& l : lines) {
+      j->begin_object().field("name", l.name).field("fairlead_tension", l.fairlead_tension);
+      j->field("anchor_tension", l.anchor_tension).field("horizontal", l.horizontal).field("vertical", l.vertical);
+      j->field("seabed_length", l.seabed_length).end_object();
+    }
+    j->end_array().field("stiffness_unit", "N/m, N/rad, N m/m, N m/rad").key("stiffness").begin_array();
+    for (int r = 0; r < 6; ++r) {
+      j->begin_array();
+      for (int col = 0; col < 6; ++col) j->value(k(r, col));
+      j->end_array();
+    }
+    j->end_array();
+    return;
+  }
+  fmt::print("mooring lines (N, m):\n  {:>12} {:>14} {:>14} {:>14} {:>14} {:>10}\n", "line", "fairlead T", "anchor T",
+             "horizontal", "vertical", "on seabed");
+  for (const auto& l : lines) {
+    fmt::print("  {:>12} {:14.6g} {:14.6g} {:14.6g} {:14.6g} {:10.4g}\n", l.name, l.fairlead_tension, l.anchor_tension,
+               l.horizontal, l.vertical, l.seabed_length);
+  }
+  fmt::print("mooring stiffness of surge … yaw (N/m, N/rad; N m/m, N m/rad):\n");
+  for (int r = 0; r < 6; ++r) {
+    std::string row;
+    for (int col = 0; col < 6; ++col) row += fmt::format(" {:12.5g}", k(r, col));
+    fmt::print(" {}\n", row);
+  }
+}
+
+int run_static(const Common& c, bool solve) {
   const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
   print_notes(system, c.quiet);
-  const auto r = tdsim::static_equilibrium(system);
+  tdsim::StaticResult r;
+  if (solve) {
+    r = tdsim::static_equilibrium(system);
+  } else {
+    r.offsets = system.initial_state().q;
+  }
   if (c.json) {
     meshes::JsonWriter j;
-    j.begin_object().field("iterations", r.iterations).field("residual", r.residual).key("offsets").begin_object();
+    j.begin_object().field("solved", solve).field("iterations", r.iterations).field("residual", r.residual);
+    j.key("offsets").begin_object();
     for (int k = 0; k < system.dof_count(); ++k) j.field(system.dof_names()[k], user_units(system, k, r.offsets[k]));
     j.end_object().field("angle_unit", "deg").key("unrestrained").begin_object();
     for (std::size_t i = 0; i < r.unrestrained.size(); ++i)
       j.field(system.dof_names()[std::size_t(r.unrestrained[i])], r.unrestrained_force[i]);
-    j.end_object().end_object();
+    j.end_object();
+    print_mooring(system, r.offsets, &j);
+    j.end_object();
     fmt::print("{}\n", j.str());
     return 0;
   }
-  fmt::print("static equilibrium after {} Newton steps (largest force left {:.2g}):\n", r.iterations, r.residual);
+  if (solve) {
+    fmt::print("static equilibrium after {} Newton steps (largest force left {:.2g}):\n", r.iterations, r.residual);
+  } else {
+    fmt::print("at the initial offsets (not solved):\n");
+  }
   for (int k = 0; k < system.dof_count(); ++k) {
     const auto held = std::find(r.unrestrained.begin(), r.unrestrained.end(), k);
     if (held == r.unrestrained.end()) {
@@ -136,6 +208,7 @@ int run_static(const Common& c) {
                                      : fmt::format(" — but a steady {:.4g} {} acts on it: it drifts", force,
                                                    system.dof_is_rotation(k) ? "N m" : "N"));
   }
+  print_mooring(system, r.offsets, nullptr);
   return 0;
 }
 
@@ -226,6 +299,7 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
   const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
   print_notes(system, c.quiet);
   meshes::JsonWriter j;
+  const Eigen::VectorXd about = tdsim::linearisation_point(system);
   j.begin_object().field("per", "m of wave amplitude").field("angle_unit", "deg").key("rao").begin_array();
   if (!c.json) fmt::print("per metre of wave amplitude; amplitude (m or deg) and phase (deg) relative to Wave1Elev\n");
   for (double period : periods) {
@@ -238,7 +312,7 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
                  "extrapolations\n",
                  period, 2.0 * pi / table(table.size() - 1), 2.0 * pi / table(0));
     }
-    const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega);
+    const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega, about);
     j.begin_object().field("period", period).field("omega", omega);
     std::string line = fmt::format("T = {:7.3f} s:", period);
     for (int k = 0; k < system.dof_count(); ++k) {
@@ -296,6 +370,8 @@ int main(int argc, char** argv) {
   add_common(run_cmd);
   auto* static_cmd = app.add_subcommand("static", "static equilibrium offsets of every DOF");
   add_common(static_cmd);
+  bool no_solve = false;
+  static_cmd->add_flag("--no-solve", no_solve, "report the mooring at the initial offsets, without solving");
   auto* decay_cmd = app.add_subcommand("decay", "free decay: natural period and damping ratio");
   add_common(decay_cmd);
   std::string dof;
@@ -323,7 +399,7 @@ int main(int argc, char** argv) {
   }
   return meshes::run_guarded("tdsim", [&] {
     if (*run_cmd) return run(common);
-    if (*static_cmd) return run_static(common);
+    if (*static_cmd) return run_static(common, !no_solve);
     if (*decay_cmd) return run_decay(common, dof, offset, duration, all);
     if (*eig_cmd) return run_eig(common);
     return run_rao(common, periods);

@@ -452,7 +452,7 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
   m.simulation = parse_simulation(root.child("simulation"));
   if (const auto i = root.optional_child("initial")) m.initial = parse_named_vector(*i);
   const auto out = root.child("output");
-  out.allow_only({"file", "dt", "velocities", "accelerations"});
+  out.allow_only({"file", "dt", "velocities", "accelerations", "line_shapes", "line_shapes_dt"});
   m.output.file = out.path("file");
   m.output.dt = non_negative_or(out, "dt", 0.0);
   if (const double steps = m.output.dt / m.simulation.dt;
@@ -462,6 +462,16 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
   }
   m.output.velocities = out.boolean_or("velocities", false);
   m.output.accelerations = out.boolean_or("accelerations", false);
+  m.output.line_shapes = out.boolean_or("line_shapes", false);
+  m.output.line_shapes_dt = non_negative_or(out, "line_shapes_dt", 0.0);
+  const double step = m.output.dt > 0.0 ? m.output.dt : m.simulation.dt;
+  if (const double outputs = m.output.line_shapes_dt / step;
+      m.output.line_shapes_dt > 0.0 && std::abs(outputs - std::round(outputs)) > 1e-9 * outputs) {
+    out.child("line_shapes_dt")
+        .fail(fmt::format("expected a multiple of output.dt ({} s), got {} s", step, m.output.line_shapes_dt));
+  }
+  if (m.output.line_shapes && m.mooring.type == Mooring::Type::Linear)
+    out.child("line_shapes").fail("a linear mooring has no lines to draw (mooring.type: catenary or lumped has)");
   return m;
 }
 

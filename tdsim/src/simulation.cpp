@@ -125,8 +125,7 @@ std::vector<Channel> output_channels(const System& system) {
   return c;
 }
 
-SystemOde::SystemOde(const System& system)
-    : system_(system), n_(system.dof_count()), ns_(system.state_count()) {}
+SystemOde::SystemOde(const System& system) : system_(system), n_(system.dof_count()), ns_(system.state_count()) {}
 
 void SystemOde::pack(const State& s, Eigen::VectorXd& y) const {
   y.resize(2 * n_ + ns_);
@@ -170,6 +169,7 @@ RunOptions run_options(const System& system) {
   o.discard = sim.discard;
   o.integrator = sim.integrator;
   o.where = fmt::format("{}: simulation", system.config().file.string());
+  if (system.config().output.line_shapes) o.shapes_dt = system.config().output.line_shapes_dt;
   return o;
 }
 
@@ -186,6 +186,7 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
   }
   const long steps = std::lround(o.duration / o.dt);
   const long every = o.output_dt > 0.0 ? std::max(1L, std::lround(o.output_dt / o.dt)) : 1L;
+  const long shapes_every = o.shapes_dt > 0.0 ? std::max(1L, std::lround(o.shapes_dt / o.dt)) : every;
   if (o.output_dt > 0.0 && std::abs(every * o.dt - o.output_dt) > 1e-9 * o.output_dt) {
     throw meshes::InputError(fmt::format("{}: output.dt ({} s) must be a multiple of simulation.dt ({} s)",
                                          system.config().file.string(), o.output_dt, o.dt));
@@ -216,12 +217,14 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
       r.rows.push_back(std::move(row));
       if (o.keep_dofs) r.dofs.push_back(s.q);
     }
+    if (o.shapes_dt >= 0.0 && step % shapes_every == 0) r.shapes.emplace_back(s.t, system.shapes(s));
     if (step == steps) break;
     stepper.advance(s, o.dt);
     if (const auto why = runaway(system, s); !why.empty()) {
-      throw meshes::Error(fmt::format("the simulation ran away at t = {:.4g} s: {}; check the model's restoring "
-                                      "stiffness and damping (tdsim eig flags unstable modes)",
-                                      s.t, why));
+      throw meshes::Error(
+          fmt::format("the simulation ran away at t = {:.4g} s: {}; check the model's restoring "
+                      "stiffness and damping (tdsim eig flags unstable modes)",
+                      s.t, why));
     }
     if (o.progress) {
       const int percent = static_cast<int>(100 * (step + 1) / steps);
@@ -273,6 +276,32 @@ void write_out(std::ostream& out, const System& system, const RunResult& r) {
     for (std::size_t i = 0; i < row.size(); ++i) line += fmt::format("{}{:.6E}", i ? "\t" : "", row[i]);
     out << line << '\n';
   }
+}
+
+void write_shapes_vtk(std::ostream& out, const std::vector<std::vector<Eigen::Vector3d>>& lines, double t) {
+  std::size_t points = 0;
+  for (const auto& l : lines) points += l.size();
+  out << "# vtk DataFile Version 3.0\n" << fmt::format("tdsim mooring lines at t = {} s (m)\n", t);
+  out << "ASCII\nDATASET POLYDATA\n" << fmt::format("POINTS {} double\n", points);
+  for (const auto& l : lines) {
+    for (const auto& p : l) out << fmt::format("{} {} {}\n", p.x(), p.y(), p.z());
+  }
+  out << fmt::format("LINES {} {}\n", lines.size(), points + lines.size());
+  std::size_t first = 0;
+  for (const auto& l : lines) {
+    out << l.size();
+    for (std::size_t i = 0; i < l.size(); ++i) out << ' ' << first + i;
+    out << '\n';
+    first += l.size();
+  }
+}
+
+void write_shapes_collection(std::ostream& out, const std::vector<std::string>& files,
+                             const std::vector<double>& times) {
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  for (std::size_t k = 0; k < files.size(); ++k)
+    out << fmt::format("  <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", times[k], files[k]);
+  out << "</Collection>\n</VTKFile>\n";
 }
 
 void write_statistics(std::ostream& out, const System& system, const RunResult& r, double discard) {

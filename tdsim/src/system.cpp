@@ -311,10 +311,20 @@ void System::component_outputs(const State& s, Eigen::VectorXd& values) const {
   }
 }
 
-LinearModel System::linearize(double omega) const {
+std::vector<std::vector<Eigen::Vector3d>> System::shapes(const State& s) const {
+  const Context c(s.t, s.q, s.v, structure_);
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    for (auto& line : components_[k]->shapes(c, s.discrete[k])) out.push_back(std::move(line));
+  }
+  return out;
+}
+
+LinearModel System::linearize(double omega, const Eigen::VectorXd& about) const {
   const int n = dof_count();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   LinearModel m;
+  m.operating_point = about.size() == n ? about : zero;
   m.mass = structure_.mass_matrix(zero);
   m.damping = structure_.modal_damping();
   m.stiffness = structure_.gravity_stiffness(zero) + structure_.modal_stiffness();

@@ -67,7 +67,11 @@ TEST(CatenaryMooring, Oc3LinesGiveThePretensionAndTheLinearStiffness) {
   const Eigen::VectorXd f = mooring.force_at(Eigen::VectorXd::Zero(6));
   EXPECT_NEAR(f[2], -1.607e6, 0.002 * 1.607e6);
   EXPECT_LT(std::hypot(f[0], f[1]), 1e-6 * 1.607e6);  // the three lines balance
-  tdsim::LinearModel m{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), {}};
+  tdsim::LinearModel m{Eigen::MatrixXd::Zero(6, 6),
+                       Eigen::MatrixXd::Zero(6, 6),
+                       Eigen::MatrixXd::Zero(6, 6),
+                       {},
+                       Eigen::VectorXd::Zero(6)};
   mooring.add_linear(0.0, m);
   const auto& k = m.stiffness;
   const struct {
@@ -109,4 +113,97 @@ TEST(CatenaryMooring, AnAnchorOffTheSeabedIsRefused) {
     EXPECT_NE(std::string(e.what()).find("fixed point 'anchor 2' must lie on the seabed"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+/// The OC3 system with line 1 split at `split` m from its anchor into two lines joined by a connect
+/// point of mass `mass` (kg) and no volume.
+tdsim::MooringSystem split_first_line(double split, double mass) {
+  auto m = oc3_lines();
+  tdsim::MooringPoint joint;
+  joint.kind = tdsim::MooringPoint::Kind::Connect;
+  joint.name = "joint";
+  joint.position = {853.87 - split, 0.0, -300.0};  // a rough first guess
+  joint.mass = mass;
+  m.points.push_back(joint);
+  tdsim::MooringLine upper = m.lines[0];
+  upper.name = "line 1 upper";
+  upper.from = static_cast<int>(m.points.size()) - 1;
+  upper.length = m.lines[0].length - split;
+  m.lines[0].to = upper.from;
+  m.lines[0].length = split;
+  m.lines.push_back(upper);
+  return m;
+}
+
+}  // namespace
+
+TEST(CatenaryMooring, ALineSplitAtAMasslessJointIsTheWholeLine) {
+  // Two lines of the same chain joined by a connect point without mass hang as the one line: the
+  // network's Newton (3 unknowns, the lines' analytic stiffness) against the single catenary, at rest
+  // and at a 10 m surge offset. The joint on the suspended part (700 m from the anchor; 135 m rest on
+  // the seabed) makes the lower piece a line on the seabed and the upper one fully suspended.
+  const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
+                                   {});
+  const meshes::Water water{320.0, 1025.0, 9.80665};
+  const tdsim::CatenaryMooring whole(structure, oc3_lines(), water);
+  const tdsim::CatenaryMooring split(structure, split_first_line(700.0, 0.0), water);
+  for (const double surge : {0.0, 10.0}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+    q[0] = surge;
+    const Eigen::VectorXd a = whole.force_at(q), b = split.force_at(q);
+    EXPECT_LT((a - b).norm(), 1e-6 * a.norm()) << surge;
+    const auto lines = split.report(q);
+    EXPECT_NEAR(lines[3].fairlead_tension, whole.report(q)[0].fairlead_tension, 1e-6 * 9.1e5);
+    // The joint passes the tension on: the lower piece's top equals the upper piece's bottom.
+    EXPECT_NEAR(lines[0].fairlead_tension, lines[3].anchor_tension, 1e-6 * 9.1e5);
+  }
+  // The stiffness sees the network too (its connect point re-solved at every offset).
+  EXPECT_LT((whole.stiffness_at(Eigen::VectorXd::Zero(6)) - split.stiffness_at(Eigen::VectorXd::Zero(6))).norm(),
+            1e-4 * whole.stiffness_at(Eigen::VectorXd::Zero(6)).norm());
+}
+
+TEST(CatenaryMooring, AClumpWeightAddsItsWeightAndStiffensTheLine) {
+  // A 20 t clump on line 1: the vertical forces on the platform, the clump and the seabed balance the
+  // lines' and the clump's weights; the clump's line pulls harder and holds more of the platform.
+  const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
+                                   {});
+  const meshes::Water water{320.0, 1025.0, 9.80665};
+  const double clump = 20000.0;
+  const tdsim::CatenaryMooring plain(structure, oc3_lines(), water);
+  const tdsim::CatenaryMooring weighted(structure, split_first_line(700.0, clump), water);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(6);
+  const auto a = plain.report(zero), b = weighted.report(zero);
+  EXPECT_GT(b[3].fairlead_tension, a[0].fairlead_tension + 0.5 * clump * water.gravity);
+  // The clump's own equilibrium: the upper piece (202.2 m, fully suspended) holds up its fairlead
+  // pull less its own weight; that carries the clump and the lower piece's pull at its top.
+  const double w = water.gravity * (77.7066 - 1025.0 * 3.14159265358979 * 0.09 * 0.09 / 4.0);
+  EXPECT_NEAR(b[3].vertical - w * 202.2 - b[0].vertical, clump * water.gravity, 1e-6 * b[3].vertical);
+  EXPECT_NEAR(b[3].horizontal, b[0].horizontal, 1e-6 * b[3].horizontal);
+  const Eigen::VectorXd f = weighted.force_at(zero);
+  EXPECT_GT(f[0], 1e3);  // the heavier line 1 (toward +x) pulls the platform toward its anchor
+  EXPECT_GT(weighted.stiffness_at(zero)(0, 0), plain.stiffness_at(zero)(0, 0));
+}
+
+TEST(CatenaryMooring, Oc3SurgeDecayPeriodIsOc3s) {
+  // examples/oc3/moored.yaml, free surge decay from 5 m in still water: the OC3 surge period is
+  // 125 s in Jonkman (2010), NREL/TP-500-47535 (the acceptance band: 100 to 150 s).
+  const auto data = test::shared_data();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const tdsim::System system(tdsim::load_model_config(
+      test::source_dir() / "examples/oc3/moored.yaml",
+      {"hydro.database=" + (data / "oc3/Spar").string(), "waves={type: still}", "initial={surge: 5.0}",
+       "simulation={duration: 500, dt: 0.05, integrator: rk4, ramp: 0, discard: 0}"}));
+  auto options = tdsim::run_options(system);
+  options.keep_dofs = true;
+  const auto result = tdsim::simulate(system, system.initial_state(), options);
+  std::vector<double> time, surge;
+  for (std::size_t i = 0; i < result.rows.size(); ++i) {
+    time.push_back(result.rows[i][0]);
+    surge.push_back(result.dofs[i][0]);
+  }
+  const auto decay = tdsim::analyse_decay(time, surge);
+  EXPECT_GT(decay.period, 100.0);
+  EXPECT_LT(decay.period, 150.0);
 }

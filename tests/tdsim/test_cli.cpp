@@ -2,6 +2,7 @@
 // ../shared), and its answers to bad input: one sentence, exit code 1, no output file.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <fstream>
 #include <regex>
 
@@ -140,7 +141,8 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   expect("run " + oc3_arguments(dir, "--set substructure=../windwec/substructure-pitching.yaml"), "has 6 modes");
   // A time step rk4 cannot hold (yaw at 0.74 rad/s): the message suggests one.
   expect("run " + oc3_arguments(dir, "--set simulation.dt=5 --set output.dt=5"), "too large for rk4");
-  expect("run " + oc3_arguments(dir, "--set output.dt=0.03"), "output.dt: expected a multiple of simulation.dt (0.0125 s), got 0.03 s");
+  expect("run " + oc3_arguments(dir, "--set output.dt=0.03"),
+         "output.dt: expected a multiple of simulation.dt (0.0125 s), got 0.03 s");
   // NaN in a WAMIT file.
   for (const char* ext : {".1", ".3", ".hst"}) {
     std::filesystem::copy_file(test::shared_data() / ("oc3/Spar" + std::string(ext)),
@@ -150,6 +152,71 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   expect("run " + (test::source_dir() / "examples/oc3/regular.yaml").string() +
              " --set hydro.database=" + (dir / "Spar").string() + " --set output.file=" + (dir / "oc3.out").string(),
          "Spar.hst");
+}
+
+TEST(TdsimCli, MooredOc3ReportsItsLinesAndDrawsThem) {
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-moored");
+  const std::string model = (test::source_dir() / "examples/oc3/moored.yaml").string() +
+                            " --set hydro.database=" + (test::shared_data() / "oc3/Spar").string() +
+                            " --set output.file=" + (dir / "oc3.out").string();
+  // static --no-solve: the lines at rest, against the OC3 numbers of examples/oc3/moored.yaml's
+  // sources (three lines holding the 1.607e6 N pretension, Jonkman (2010), NREL/TP-500-47535).
+  const auto at_rest = test::run_tool("tdsim", "static " + model + " --no-solve --json --quiet");
+  ASSERT_EQ(at_rest.status, 0) << at_rest.err;
+  EXPECT_NEAR(3.0 * json_number(at_rest.out, "vertical"), 1.607e6, 0.002 * 1.607e6);
+  EXPECT_NE(at_rest.out.find("\"stiffness\": [["), std::string::npos);
+  const auto solved = test::run_tool("tdsim", "static " + model + " --json --quiet");
+  ASSERT_EQ(solved.status, 0) << solved.err;
+  EXPECT_NE(solved.out.find("\"solved\": true"), std::string::npos);
+  // A short run drawing its lines at 0, 0.5 and 1 s: each line from its anchor to its fairlead.
+  const auto run = test::run_tool("tdsim", "run " + model +
+                                               " --set simulation.duration=1 --set simulation.discard=0 "
+                                               "--set output.dt=0.5 --set output.line_shapes=true --quiet");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "oc3.lines.pvd"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "oc3.lines/lines_000002.vtk"));
+  std::ifstream vtk(dir / "oc3.lines/lines_000000.vtk");
+  std::string word;
+  int points = 0;
+  while (vtk >> word && word != "POINTS") {
+  }
+  vtk >> points >> word;
+  EXPECT_EQ(points, 63);  // 3 lines of 20 segments
+  std::vector<Eigen::Vector3d> xyz(static_cast<std::size_t>(points));
+  for (auto& p : xyz) vtk >> p.x() >> p.y() >> p.z();
+  EXPECT_LT((xyz[0] - Eigen::Vector3d(853.87, 0.0, -320.0)).norm(), 1e-6);
+  EXPECT_LT((xyz[20] - Eigen::Vector3d(5.2, 0.0, -70.0)).norm(), 1e-6);
+}
+
+TEST(TdsimCli, MooringBadInputIsOneSentenceAndNoOutput) {
+  const auto dir = test::scratch_dir("tdsim-cli-bad-mooring");
+  const std::string model = (test::source_dir() / "examples/oc3/moored.yaml").string() +
+                            " --set hydro.database=" + (test::shared_data() / "oc3/Spar").string() +
+                            " --set output.file=" + (dir / "oc3.out").string();
+  const auto expect = [&](const std::string& set, const std::string& words) {
+    const auto r = test::run_tool("tdsim", "run " + model + " --set \"" + set + "\"");
+    EXPECT_EQ(r.status, 1) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "oc3.out")) << set;
+  };
+  const std::string line = "mooring.lines=[{name: line, type: chain, from: anchor, to: fairlead, ";
+  // Refused while the model file is read (before the database).
+  expect(line + "length: 902.2, segments: 0}]", "mooring.lines[0].segments: expected a whole number");
+  expect(line + "length: -5}]", "mooring.lines[0].length");
+  expect("mooring.lines=[{type: chain, from: anchr, to: fairlead, length: 902.2}]", "unknown point 'anchr'");
+  expect("mooring.line_types.chain.ea=-1", "mooring.line_types.chain.ea");
+  expect(
+      "mooring.points=[{name: anchor, type: fixed, position: [853.87, 0, -330]}, {name: fairlead, type: vessel, "
+      "position: [5.2, 0, -70]}]",
+      "point 'anchor' is below the seabed (z = -330 m, the depth is 320 m)");
+  if (test::shared_data().empty()) return;  // the rest needs the database
+  expect(
+      "mooring.points=[{name: anchor, type: fixed, position: [853.87, 0, -300]}, {name: fairlead, type: vessel, "
+      "position: [5.2, 0, -70]}]",
+      "fixed point 'anchor' must lie on the seabed (z = -320 m), not at z = -300 m");
+  // 700 m of chain for 885 m between anchor and fairlead: 26 % of stretch.
+  expect(line + "length: 700}]", "line (700 m) cannot reach between its points 884.7 m apart: it would stretch 26 %");
 }
 
 // The bundled two-body WAMIT-format example (no sidecar, a NUMHDR header, approach: multibody with

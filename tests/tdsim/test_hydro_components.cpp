@@ -42,7 +42,7 @@ tdsim::HydroDatabase database() {
 
 tdsim::LinearModel zero_model() {
   return {Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6),
-          Eigen::VectorXcd::Zero(6)};
+          Eigen::VectorXcd::Zero(6), Eigen::VectorXd::Zero(6)};
 }
 
 }  // namespace

@@ -10,13 +10,12 @@
 #include "tdsim/components.hpp"
 #include "tdsim/linear_terms.hpp"
 
-
 TEST(LinearTerms, Oc3MooringStiffnessByNameIsSymmetricAndLinear) {
   const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
                                    {});
   tdsim::NamedMatrix named;
-  named.entries = {{"surge", "surge", 41180.0, "test"}, {"pitch", "pitch", 3.111e8, "test"},
-                   {"surge", "pitch", -2.821e6, "test"}};
+  named.entries = {
+      {"surge", "surge", 41180.0, "test"}, {"pitch", "pitch", 3.111e8, "test"}, {"surge", "pitch", -2.821e6, "test"}};
   const Eigen::MatrixXd k = tdsim::resolve_matrix(structure, named);
   EXPECT_EQ(k(0, 4), -2.821e6);
   EXPECT_EQ(k(4, 0), -2.821e6);
@@ -24,13 +23,17 @@ TEST(LinearTerms, Oc3MooringStiffnessByNameIsSymmetricAndLinear) {
   pretension[2] = -1.607e6;
   const tdsim::LinearTerms mooring("linear mooring", pretension, k, Eigen::MatrixXd::Zero(6, 6));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(6), v = Eigen::VectorXd::Zero(6);
-  q[0] = 10.0;   // m
-  q[4] = 0.05;   // rad
-  v[0] = 1.0;    // no damping in the mooring
+  q[0] = 10.0;  // m
+  q[4] = 0.05;  // rad
+  v[0] = 1.0;   // no damping in the mooring
   Eigen::VectorXd expected(6);
   expected << -41180.0 * 10.0 + 2.821e6 * 0.05, 0, -1.607e6, 0, 2.821e6 * 10.0 - 3.111e8 * 0.05, 0;
   EXPECT_LT((test::evaluate(mooring, structure, q, v).force - expected).norm(), 1e-12 * expected.norm());
-  tdsim::LinearModel m{Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), Eigen::MatrixXd::Zero(6, 6), {}};
+  tdsim::LinearModel m{Eigen::MatrixXd::Zero(6, 6),
+                       Eigen::MatrixXd::Zero(6, 6),
+                       Eigen::MatrixXd::Zero(6, 6),
+                       {},
+                       Eigen::VectorXd::Zero(6)};
   mooring.add_linear(0.5, m);
   EXPECT_EQ(m.stiffness, k);
   EXPECT_EQ(m.damping.norm(), 0.0);

@@ -52,7 +52,7 @@ TEST(MorisonDrag, StripForceAndMomentAreTheHandComputedOnes) {
 TEST(MorisonDrag, DryStripsAndAxialFlowMakeNoForce) {
   const tdsim::Structure structure(platform(), {});
   const tdsim::WaveField still(tdsim::Waves{}, 10.0, 0.0, INFINITY, 9.80665);
-  const tdsim::DragMember half_dry{{0.0, 0.0, 5.0}, {0.0, 0.0, -5.0}, 2.0, 1.0, 2};  // centres at +2.5, −2.5
+  const tdsim::DragMember half_dry{{0.0, 0.0, 5.0}, {0.0, 0.0, -5.0}, 2.0, 1.0, 2};     // centres at +2.5, −2.5
   const tdsim::DragMember pontoon{{-5.0, 0.0, -10.0}, {5.0, 0.0, -10.0}, 2.0, 1.0, 4};  // along x
   EXPECT_EQ(tdsim::MorisonDrag(structure, still, {half_dry}, rho).strips().size(), 1u);
   EXPECT_EQ(tdsim::MorisonDrag::wave_sampling_count({half_dry, pontoon}), 3 * 5);

@@ -91,6 +91,8 @@ class Multibody : public ::testing::Test {
         "hydro.database=" + (dir_ / "db" / database).string(),
         "hydro.approach=" + database,
         "hydro.drag_members=[]",
+        "mooring={type: linear, stiffness: {surge: 41180, sway: 41180, heave: 11940, roll: 3.111e8, pitch: 3.111e8, "
+        "yaw: 1.156e7, surge-pitch: -2.821e6, sway-roll: 2.821e6}, force: {heave: -1.607e6}}",  // deep water: no seabed
         "waves={type: regular, height: 2.0, period: 8.0, heading_deg: 0}",
         "simulation={duration: 400, dt: 0.0125, integrator: rk4, ramp: 20, discard: 200}",
         "output.file=" + (dir_ / (database + ".out")).string(),

@@ -51,7 +51,7 @@ TEST(PowerTakeOff, ActsOnItsDofAndReportsItsPower) {
   EXPECT_DOUBLE_EQ(f[hinge.dof], expected);
   EXPECT_EQ((f - Eigen::VectorXd::Unit(n, hinge.dof) * expected).norm(), 0.0);
   EXPECT_DOUBLE_EQ(power[0], -expected * 0.02);
-  tdsim::LinearModel m{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), {}};
+  tdsim::LinearModel m{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), {}, {}};
   pto.add_linear(1.0, m);
   EXPECT_EQ(m.damping(hinge.dof, hinge.dof), 1.146e9);
   EXPECT_EQ(m.damping.sum(), 1.146e9);

@@ -10,8 +10,11 @@
 
 namespace tdsim {
 
-/// q̂(ω) per metre of wave amplitude: (−ω²(M + A(ω)) + iω(B(ω) + B_lin) + C) q̂ = X(ω, β).
-Eigen::VectorXcd response_amplitude(const System& system, double omega);
+/// Where rao and eig linearise: the still-water equilibrium when the mooring is nonlinear, else q = 0.
+Eigen::VectorXd linearisation_point(const System& system);
+/// q̂(ω) per metre of wave amplitude: (−ω²(M + A(ω)) + iω(B(ω) + B_lin) + C) q̂ = X(ω, β), linearised
+/// about `about` (empty: linearisation_point).
+Eigen::VectorXcd response_amplitude(const System& system, double omega, const Eigen::VectorXd& about = {});
 
 struct StaticResult {
   Eigen::VectorXd offsets;  ///< m, rad

@@ -18,10 +18,13 @@
 
 namespace tdsim {
 
-/// The linear model about q = 0 at one frequency: (−ω² M + iω B + C) q̂ = X a.
+/// The linear model at one frequency: (−ω² M + iω B + C) q̂ = X a.
 struct LinearModel {
   Eigen::MatrixXd mass, damping, stiffness;
   Eigen::VectorXcd excitation;  ///< per unit wave amplitude at the wave heading
+  /// The DOFs (m, rad) about which the components with nonlinear static laws (a catenary mooring)
+  /// linearise: the still-water equilibrium for rao and eig. The others' laws are linear in q.
+  Eigen::VectorXd operating_point;
 };
 
 /// The platform's motion, computed once per evaluation for every component that needs it.
@@ -123,6 +126,13 @@ class Component {
   }
   /// The fastest rate of its own states (rad/s) that the linear model does not show.
   virtual double own_fastest_rate() const { return 0.0; }
+
+  /// Polylines to draw (mooring lines: node positions, m, world axes) at `c`; none by default.
+  virtual std::vector<std::vector<Eigen::Vector3d>> shapes(const Context& c, const std::any& discrete) const {
+    (void)c;
+    (void)discrete;
+    return {};
+  }
 
   virtual std::vector<ChannelInfo> channels() const { return {}; }
   /// The values of its channels at `c` (as many as channels()).

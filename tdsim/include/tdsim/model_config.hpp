@@ -116,6 +116,10 @@ struct Output {
   std::filesystem::path file;
   double dt = 0.0;  ///< 0: every step
   bool velocities = false, accelerations = false;
+  /// The mooring lines' node positions as VTK polylines, every `line_shapes_dt` s (a multiple of
+  /// `dt`; 0: every output time), beside the .out file: `<name>.lines/lines_<k>.vtk` and `<name>.lines.pvd`.
+  bool line_shapes = false;
+  double line_shapes_dt = 0.0;
 };
 
 struct ModelConfig {

@@ -33,7 +33,7 @@ namespace tdsim {
 /// differ, a name is unknown or repeated, or a .out body's origin is not its component's reference
 /// point (the platform's reference_point, a WEC's position) with the global axes.
 HydroDatabase label_wamit_bodies(const HydroDatabase& wamit, const meshes::Substructure& substructure,
-                                const std::vector<std::string>& bodies);
+                                 const std::vector<std::string>& bodies);
 
 /// T = [T_0; T_1; …], (6 N_c) × (6 + N_gen).
 Eigen::MatrixXd stacked_kinematic_map(const meshes::Substructure& substructure,

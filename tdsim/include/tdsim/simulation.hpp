@@ -74,6 +74,8 @@ struct RunResult {
   std::vector<std::vector<double>> rows;  ///< one per output time
   std::vector<Statistics> statistics;     ///< per channel, over t ≥ discard
   std::vector<Eigen::VectorXd> dofs;      ///< q per output time, when RunOptions::keep_dofs
+  /// The components' polylines (m) every RunOptions::shapes_dt: (t, lines).
+  std::vector<std::pair<double, std::vector<std::vector<Eigen::Vector3d>>>> shapes;
   long steps = 0;
   double wall_seconds = 0.0;
   State final_state;
@@ -85,8 +87,9 @@ struct RunOptions {
   double output_dt = 0.0;  ///< s (0: every step)
   double discard = 0.0;    ///< s
   std::string integrator = Simulation{}.integrator;
-  std::string where;       ///< the config key the step came from, for messages
-  bool keep_dofs = false;  ///< also keep q at every output time (RunResult::dofs)
+  std::string where;        ///< the config key the step came from, for messages
+  bool keep_dofs = false;   ///< also keep q at every output time (RunResult::dofs)
+  double shapes_dt = -1.0;  ///< s between RunResult::shapes (0: every output time; < 0: none)
   /// Called when the completed percentage changes: (percent, t, elapsed wall seconds).
   std::function<void(int, double, double)> progress;
 };
@@ -97,6 +100,11 @@ RunResult simulate(const System& system, State initial, const RunOptions& option
 
 /// OpenFAST-style text output: header lines, channel names, units in parentheses, tab-separated rows.
 void write_out(std::ostream& out, const System& system, const RunResult& result);
+/// One time's polylines (m) as legacy VTK POLYDATA, one LINES cell each.
+void write_shapes_vtk(std::ostream& out, const std::vector<std::vector<Eigen::Vector3d>>& lines, double t);
+/// A ParaView collection (.pvd) of `files` (relative to it) at `times` (s).
+void write_shapes_collection(std::ostream& out, const std::vector<std::string>& files,
+                             const std::vector<double>& times);
 /// The statistics as YAML (channel: {unit, mean, std, min, max}).
 void write_statistics(std::ostream& out, const System& system, const RunResult& result, double discard);
 

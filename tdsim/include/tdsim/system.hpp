@@ -67,7 +67,10 @@ class System {
   /// The channels the components declare, in component order, and their values at s.
   const std::vector<ChannelInfo>& component_channels() const { return channels_; }
   void component_outputs(const State& s, Eigen::VectorXd& values) const;
-  LinearModel linearize(double omega) const;
+  /// Every component's polylines at s (Component::shapes), in component order.
+  std::vector<std::vector<Eigen::Vector3d>> shapes(const State& s) const;
+  /// The linear model at ω (rad/s); the nonlinear static laws linearised about `about` (m, rad; empty: q = 0).
+  LinearModel linearize(double omega, const Eigen::VectorXd& about = {}) const;
   /// The highest rate the integrator must resolve (rad/s): the stiffest linear mode, the damping
   /// rates with the components' tangents of their nonlinear laws at a representative velocity, and
   /// their own fastest rates (radiation poles).

@@ -90,11 +90,12 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, st
   }
   const Eigen::Vector2d target(l, h);
   CatenarySolution out;
+  CatenarySpan at;
   for (out.iterations = 1; out.iterations <= 100; ++out.iterations) {
-    const auto at = catenary_span(line, x[0], x[1]);
+    at = catenary_span(line, x[0], x[1]);
     const Eigen::Vector2d residual = at.span - target;
     if (residual.cwiseAbs().maxCoeff() <= 1e-9 * std::max(L, 1.0)) break;
-    Eigen::Vector2d step = at.jacobian.partialPivLu().solve(residual);
+    Eigen::Vector2d step = at.jacobian.inverse() * residual;  // 2 × 2: the closed-form inverse
     // Keep H positive (the equations divide by it): at most halve it per step.
     if (x[0] - step[0] < 0.5 * x[0]) step *= 0.5 * x[0] / step[0];
     x -= step;
@@ -106,7 +107,7 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, st
   out.horizontal = x[0];
   out.vertical = x[1];
   out.span = target;
-  out.jacobian = catenary_span(line, x[0], x[1]).jacobian;
+  out.jacobian = at.jacobian;  // at the converged (H, V)
   out.stiffness = out.jacobian.inverse();
   if (line.anchored_on_seabed && x[1] < w * L) {
     out.seabed_length = L - x[1] / w;

@@ -49,12 +49,12 @@ CatenaryMooring::CatenaryMooring(const Structure& structure, const MooringSystem
       throw meshes::InputError(
           fmt::format("{}: {} floats (its weight in water is {:.4g} N/m)", l.where, l.name, weight));
     }
-    lines_.push_back({l.name, l.where, {l.length, weight, t.ea, t.seabed_friction, true}, l.from, l.to});
+    lines_.push_back({l.name, l.where, {l.length, weight, t.ea, t.seabed_friction, true}, l.from, l.to, l.segments});
   }
 }
 
 CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                                  const CatenarySolution* guess) const {
+                                                  const CatenarySolution* guess, bool final) const {
   const auto& line = lines_[k];
   Ends out;
   out.to_is_upper = to.z() >= from.z();
@@ -63,7 +63,7 @@ CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Ve
   CatenaryLine catenary = line.catenary;
   catenary.anchored_on_seabed =
       system_.points[static_cast<std::size_t>(out.to_is_upper ? line.from : line.to)].kind == MooringPoint::Kind::Fixed;
-  if (d.norm() > (1.0 + kStrainLimit) * catenary.length) {
+  if (final && d.norm() > (1.0 + kStrainLimit) * catenary.length) {
     throw meshes::Error(fmt::format(
         "{} ({} m) cannot reach between its points {:.1f} m apart: it would stretch {:.0f} %, beyond the {:.0f} % "
         "that any line stays elastic",
@@ -123,7 +123,8 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
   std::vector<Ends> ends(lines_.size());
   const bool warm = guess && guess->lines.size() == lines_.size();
   // Every line at the current positions; the residual force on each connect point and its Jacobian.
-  const auto evaluate = [&](Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian) {
+  // `final`: the positions are the answer, and a line stretched past the strain limit is an error.
+  const auto evaluate = [&](Eigen::VectorXd& residual, Eigen::MatrixXd* jacobian, bool final) {
     residual = Eigen::VectorXd::Zero(3 * Eigen::Index(n_connect));
     for (std::size_t j = 0; j < n_connect; ++j) residual.segment<3>(3 * Eigen::Index(j)) = connect_weight_[j];
     if (jacobian) jacobian->setZero(residual.size(), residual.size());
@@ -131,7 +132,7 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
       const auto& line = lines_[k];
       const auto from = static_cast<std::size_t>(line.from), to = static_cast<std::size_t>(line.to);
       try {
-        ends[k] = solve_line(k, position[from], position[to], warm ? &guess->lines[k] : nullptr);
+        ends[k] = solve_line(k, position[from], position[to], warm ? &guess->lines[k] : nullptr, final);
       } catch (const meshes::Error& e) {
         throw meshes::Error(fmt::format("{}: {} at {}: {}", line.where, line.name, offset_text(c), e.what()));
       }
@@ -154,13 +155,13 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
   };
   Eigen::VectorXd residual;
   if (n_connect == 0) {
-    evaluate(residual, nullptr);
+    evaluate(residual, nullptr, true);
   } else {
     double scale = 0.0;  // the forces the connect points balance
     for (const auto& l : lines_) scale = std::max(scale, l.catenary.weight * l.catenary.length);
     for (const auto& w : connect_weight_) scale = std::max(scale, w.norm());
     Eigen::MatrixXd jacobian;
-    evaluate(residual, &jacobian);
+    evaluate(residual, &jacobian, false);
     int iteration = 0;
     for (; residual.lpNorm<Eigen::Infinity>() > 1e-9 * scale; ++iteration) {
       if (iteration == 60 || !residual.allFinite()) {
@@ -175,7 +176,7 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
         for (std::size_t j = 0; j < n_connect; ++j)
           position[connect_point[j]] = start[connect_point[j]] + fraction * step.segment<3>(3 * Eigen::Index(j));
         try {
-          evaluate(residual, &jacobian);
+          evaluate(residual, &jacobian, false);
           if (residual.norm() < before || fraction < 1e-3) break;
         } catch (const meshes::Error&) {
           if (fraction < 1e-3) throw;
@@ -183,6 +184,7 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
       }
     }
   }
+  if (n_connect > 0) evaluate(residual, nullptr, true);
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     out.lines[k] = ends[k].solution;
     out.to_tension.push_back(ends[k].on_to.norm());
@@ -213,7 +215,32 @@ void CatenaryMooring::update(const Context& c, std::any& discrete) const {
 
 void CatenaryMooring::add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const std::any& discrete,
                                 Loads& loads, Eigen::Ref<Eigen::VectorXd>, std::vector<double>&) const {
-  solve(c, std::any_cast<Solved>(&discrete), &loads);
+  const auto* held = std::any_cast<Solved>(&discrete);
+  if (!connect_weight_.empty()) {
+    solve(c, held, &loads);
+    return;
+  }
+  // Without connect points every line stands alone: solved and applied in turn, nothing allocated.
+  const auto& platform = c.platform();
+  const bool warm = held && held->lines.size() == lines_.size();
+  const auto position = [&](int point) -> Eigen::Vector3d {
+    const auto& p = system_.points[static_cast<std::size_t>(point)];
+    if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+    return p.position;
+  };
+  for (std::size_t k = 0; k < lines_.size(); ++k) {
+    const auto& line = lines_[k];
+    Ends ends;
+    try {
+      ends = solve_line(k, position(line.from), position(line.to), warm ? &held->lines[k] : nullptr, true);
+    } catch (const meshes::Error& e) {
+      throw meshes::Error(fmt::format("{}: {} at {}: {}", line.where, line.name, offset_text(c), e.what()));
+    }
+    for (const auto& [point, force] : {std::pair{line.from, ends.on_from}, std::pair{line.to, ends.on_to}}) {
+      const auto& p = system_.points[static_cast<std::size_t>(point)];
+      if (p.kind == MooringPoint::Kind::Vessel) loads.add_platform_wrench(force, platform.arm(p.position).cross(force));
+    }
+  }
 }
 
 Eigen::VectorXd CatenaryMooring::force_at(const Eigen::VectorXd& q, const Solved* guess) const {
@@ -240,15 +267,21 @@ Eigen::MatrixXd CatenaryMooring::stiffness_at(const Eigen::VectorXd& q) const {
   return k;
 }
 
-void CatenaryMooring::add_linear(double, LinearModel& m) const {
-  m.stiffness += stiffness_at(Eigen::VectorXd::Zero(m.stiffness.rows()));
-}
+void CatenaryMooring::add_linear(double, LinearModel& m) const { m.stiffness += stiffness_at(m.operating_point); }
 
 std::vector<CatenaryLineReport> CatenaryMooring::report(const Eigen::VectorXd& q, int nodes) const {
   const Eigen::VectorXd v = Eigen::VectorXd::Zero(q.size());
   const Context c(0.0, q, v, structure_);
-  const Solved solved = solve(c, nullptr, nullptr);
-  // The ends' positions again (the connect points as solved) for the shapes.
+  return reports(c, solve(c, nullptr, nullptr), nodes);
+}
+
+std::vector<std::vector<Eigen::Vector3d>> CatenaryMooring::shapes(const Context& c, const std::any& discrete) const {
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  for (auto& r : reports(c, std::any_cast<const Solved&>(discrete), 0)) out.push_back(std::move(r.shape));
+  return out;
+}
+
+std::vector<CatenaryLineReport> CatenaryMooring::reports(const Context& c, const Solved& solved, int nodes) const {
   const auto& platform = c.platform();
   const auto position = [&](int point) -> Eigen::Vector3d {
     const auto& p = system_.points[static_cast<std::size_t>(point)];
@@ -259,15 +292,18 @@ std::vector<CatenaryLineReport> CatenaryMooring::report(const Eigen::VectorXd& q
   };
   std::vector<CatenaryLineReport> out;
   for (std::size_t k = 0; k < lines_.size(); ++k) {
-    const auto ends = solve_line(k, position(lines_[k].from), position(lines_[k].to), &solved.lines[k]);
+    const auto& line = lines_[k];
+    const Eigen::Vector3d from = position(line.from), to = position(line.to);
+    const auto ends = solve_line(k, from, to, &solved.lines[k], true);
     const auto& s = ends.solution;
-    CatenaryLineReport r{
-        lines_[k].name, ends.on_to.norm(), ends.on_from.norm(), s.horizontal, s.vertical, s.seabed_length, {}};
-    CatenaryLine catenary = lines_[k].catenary;
+    CatenaryLineReport r{line.name, ends.on_to.norm(), ends.on_from.norm(), s.horizontal, s.vertical, s.seabed_length,
+                         {}};
+    CatenaryLine catenary = line.catenary;
     catenary.anchored_on_seabed = s.seabed_length > 0.0 || s.slack;
-    const Eigen::Vector3d lower = ends.to_is_upper ? position(lines_[k].from) : position(lines_[k].to);
-    for (int i = 0; i <= nodes && nodes > 0; ++i) {
-      const double along = catenary.length * (ends.to_is_upper ? i : nodes - i) / nodes;
+    const Eigen::Vector3d& lower = ends.to_is_upper ? from : to;
+    const int n = nodes > 0 ? nodes : line.segments;
+    for (int i = 0; i <= n; ++i) {
+      const double along = catenary.length * (ends.to_is_upper ? i : n - i) / n;
       const Eigen::Vector2d xz = catenary_profile(catenary, s, along);
       r.shape.push_back(lower + xz[0] * ends.direction + xz[1] * Eigen::Vector3d::UnitZ());
     }

@@ -40,6 +40,8 @@ class CatenaryMooring final : public Component {
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
   /// −∂F/∂q of the platform's DOFs at rest, by central differences of the exact line forces.
   void add_linear(double omega, LinearModel& model) const override;
+  /// Every line's `segments` + 1 nodes on its catenary, from `from` to `to`.
+  std::vector<std::vector<Eigen::Vector3d>> shapes(const Context& c, const std::any& discrete) const override;
   std::vector<ChannelInfo> channels() const override;
   void outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete,
                Eigen::Ref<Eigen::VectorXd> values) const override;
@@ -48,7 +50,7 @@ class CatenaryMooring final : public Component {
   Eigen::VectorXd force_at(const Eigen::VectorXd& q, const Solved* guess = nullptr) const;
   /// −∂F/∂q (n × n, nonzero in the platform's 6 columns) at q by central differences.
   Eigen::MatrixXd stiffness_at(const Eigen::VectorXd& q) const;
-  /// Every line at q, with `nodes` + 1 points along it (from `from` to `to`).
+  /// Every line at q, with `nodes` + 1 points along it from `from` to `to` (0: its segments + 1).
   std::vector<CatenaryLineReport> report(const Eigen::VectorXd& q, int nodes = 0) const;
   std::size_t line_count() const { return lines_.size(); }
 
@@ -56,7 +58,7 @@ class CatenaryMooring final : public Component {
   struct Line {
     std::string name, where;
     CatenaryLine catenary;  ///< anchored_on_seabed set per solve: the lower end a fixed point
-    int from, to;
+    int from, to, segments;
   };
   /// One line between two positions: its solution and the forces on its two ends (world axes).
   struct Ends {
@@ -66,12 +68,15 @@ class CatenaryMooring final : public Component {
     bool to_is_upper;
     Eigen::Vector3d direction;  ///< horizontal unit vector from the lower to the upper end
   };
-  Ends solve_line(std::size_t k, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                  const CatenarySolution* guess) const;
+  /// `final`: refuse a line stretched past the strain limit (Newton's trial positions may).
+  Ends solve_line(std::size_t k, const Eigen::Vector3d& from, const Eigen::Vector3d& to, const CatenarySolution* guess,
+                  bool final) const;
   /// Every point's position at c, the connect points solved, warm-started from `guess`; the lines'
   /// loads on the platform added to `loads` when given.
   Solved solve(const Context& c, const Solved* guess, Loads* loads) const;
   std::string offset_text(const Context& c) const;
+  /// The reports of the lines as `solved` at c, with `nodes` + 1 points on each (0: its segments).
+  std::vector<CatenaryLineReport> reports(const Context& c, const Solved& solved, int nodes) const;
 
   const Structure& structure_;
   MooringSystem system_;
