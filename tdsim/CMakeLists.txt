@@ -8,7 +8,7 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/hydro/radiation/convolution.cpp src/hydro/radiation/memory.cpp src/hydro/radiation/nnls.cpp
                   src/hydro/radiation/passivity.cpp src/hydro/radiation/retardation.cpp
                   src/hydro/radiation/state_space.cpp src/hydro/radiation/state_space_fit.cpp src/mooring/catenary.cpp
-                  src/mooring/catenary_mooring.cpp src/mooring/mooring_system.cpp
+                  src/mooring/catenary_mooring.cpp src/mooring/mooring_file.cpp src/mooring/mooring_system.cpp
                   src/pto/power_take_off.cpp)
 target_include_directories(tdsim PUBLIC include)
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.

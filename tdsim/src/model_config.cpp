@@ -14,6 +14,7 @@
 #include "meshes/config.hpp"
 #include "meshes/error.hpp"
 #include "tdsim/integrators.hpp"
+#include "tdsim/mooring/mooring_file.hpp"
 
 namespace tdsim {
 
@@ -220,26 +221,42 @@ Pto parse_pto(const ConfigNode& node) {
   return p;
 }
 
+/// `solver:` over `l`: each key given replaces its value.
+void parse_lumped_options(const ConfigNode& node, LumpedOptions& l) {
+  node.allow_only({"dt", "seabed_stiffness", "seabed_damping", "settle_duration", "settle_check", "settle_drag_scale",
+                   "settle_threshold", "wave_kinematics"});
+  if (node.has("dt")) l.dt = node.positive("dt");
+  l.seabed_stiffness = non_negative_or(node, "seabed_stiffness", l.seabed_stiffness);
+  l.seabed_damping = non_negative_or(node, "seabed_damping", l.seabed_damping);
+  l.settle_duration = non_negative_or(node, "settle_duration", l.settle_duration);
+  if (node.has("settle_check")) l.settle_check = node.positive("settle_check");
+  if (node.has("settle_drag_scale")) l.settle_drag_scale = node.positive("settle_drag_scale");
+  if (node.has("settle_threshold")) l.settle_threshold = node.positive("settle_threshold");
+  l.wave_kinematics = node.boolean_or("wave_kinematics", l.wave_kinematics);
+}
+
 /// `type: catenary | lumped`: line types, points (fixed, vessel, connect) and lines between them,
 /// copied `repeat.count` times about the platform's z axis by `repeat.angle_deg` (copy k > 1 of a
-/// point or line named n is named "n/k").
-MooringSystem parse_mooring_system(const ConfigNode& node) {
+/// point or line named n is named "n/k"); or a MAP++ or MoorDyn `file` (relative to the model file)
+/// instead, read for water `depth` (m). `solver` overrides the file's options key by key.
+MooringSystem parse_mooring_system(const ConfigNode& node, double depth) {
+  if (node.has("file")) {
+    for (const char* key : {"line_types", "points", "lines", "repeat"}) {
+      if (node.has(key))
+        node.child(key).fail(fmt::format("'{}' is given by mooring.file already; give the lines in one place", key));
+    }
+    node.allow_only({"type", "file", "solver"});
+    const auto file = node.path("file");
+    if (!std::filesystem::is_regular_file(file))
+      node.child("file").fail(fmt::format("file '{}' does not exist", file.string()));
+    auto m = read_mooring_file(file, depth);
+    if (const auto o = node.optional_child("solver")) parse_lumped_options(*o, m.lumped);
+    return m;
+  }
   node.allow_only({"type", "line_types", "points", "lines", "repeat", "solver"});
   MooringSystem base;
   base.source = node.where();
-  if (const auto o = node.optional_child("solver")) {
-    o->allow_only({"dt", "seabed_stiffness", "seabed_damping", "settle_duration", "settle_check", "settle_drag_scale",
-                   "settle_threshold", "wave_kinematics"});
-    auto& l = base.lumped;
-    if (o->has("dt")) l.dt = o->positive("dt");
-    l.seabed_stiffness = non_negative_or(*o, "seabed_stiffness", l.seabed_stiffness);
-    l.seabed_damping = non_negative_or(*o, "seabed_damping", l.seabed_damping);
-    l.settle_duration = non_negative_or(*o, "settle_duration", l.settle_duration);
-    if (o->has("settle_check")) l.settle_check = o->positive("settle_check");
-    if (o->has("settle_drag_scale")) l.settle_drag_scale = o->positive("settle_drag_scale");
-    if (o->has("settle_threshold")) l.settle_threshold = o->positive("settle_threshold");
-    l.wave_kinematics = o->boolean_or("wave_kinematics", l.wave_kinematics);
-  }
+  if (const auto o = node.optional_child("solver")) parse_lumped_options(*o, base.lumped);
   std::map<std::string, int> types, points;
   const auto line_types = node.child("line_types");
   for (const auto& name : line_types.keys()) {
@@ -340,12 +357,12 @@ MooringSystem parse_mooring_system(const ConfigNode& node) {
   return m;
 }
 
-Mooring parse_mooring(const ConfigNode& node) {
+Mooring parse_mooring(const ConfigNode& node, double depth) {
   const auto type = node.string("type");
   Mooring m;
   if (type == "catenary" || type == "lumped") {
     m.type = type == "catenary" ? Mooring::Type::Catenary : Mooring::Type::Lumped;
-    m.system = parse_mooring_system(node);
+    m.system = parse_mooring_system(node, depth);
     return m;
   }
   node.allow_only({"type", "stiffness", "force"});
@@ -445,7 +462,7 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
     for (std::size_t i = 0; i < p->size(); ++i) m.ptos.push_back(parse_pto(p->element(i)));
   }
   if (const auto moor = root.optional_child("mooring")) {
-    m.mooring = parse_mooring(*moor);
+    m.mooring = parse_mooring(*moor, m.substructure.water.depth);
     if (m.mooring.type != Mooring::Type::Linear) m.mooring.system.validate(m.substructure.water.depth);
   }
   if (const auto w = root.optional_child("waves")) m.waves = parse_waves(*w);
