@@ -1,7 +1,8 @@
 // MAP++ and MoorDyn (v1, v2) mooring files: the OC3-Hywind decks (../shared/data/oc3/openfast-inputs)
 // give the lines of the model file's YAML form, and their catenaries the OC3 pretension 1.607e6 N
 // (Jonkman (2010), NREL/TP-500-47535); synthetic files with connect points (crowfoot, clump weight,
-// bridle) map every column; every bad input is one sentence naming the file and the line. SI units.
+// bridle) map every column, and the catenary balances the bridle's connect nodes; every bad input is
+// one sentence naming the file and the line. SI units.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -146,7 +147,7 @@ const std::string map_bridle = R"(--------------------- LINE DICTIONARY --------
 LineType  Diam      MassDenInAir   EA            CB   CIntDamp  Ca   Cdn    Cdt
 (-)       (m)       (kg/m)        (N)           (-)   (Pa-s)    (-)  (-)    (-)
 steel     0.25      320.0         9800000000   1.0    1.0E8     0.6  1.2    0.05
-nylon     0.30      85.0          1200000      1.0    -1.0      -1.0 -1.0   -1.0
+nylon     0.30      85.0          1.2E8        1.0    -1.0      -1.0 -1.0   -1.0
 --------------------- NODE PROPERTIES ---------------------------------------
 Node Type       X       Y       Z      M     B     FX    FY    FZ
 (-)  (-)       (m)     (m)     (m)    (kg)  (m^3) (N)   (N)   (N)
@@ -291,6 +292,9 @@ TEST(MooringFile, MoorDynV2CrowfootMapsEveryColumn) {
   EXPECT_DOUBLE_EQ(m.lumped.settle_drag_scale, 3.0);
   EXPECT_DOUBLE_EQ(m.lumped.settle_threshold, 0.01);
   EXPECT_TRUE(m.lumped.wave_kinematics);  // WaveKin is MoorDyn's own
+  // Section names in any case.
+  const auto lower_case = test::replaced(test::replaced(v2_crowfoot, "LINE TYPES", "Line Types"), "LINES", "lines");
+  EXPECT_EQ(tdsim::read_mooring_file(written("v2-lower-case", lower_case), 200.0).lines.size(), 3u);
 }
 
 TEST(MooringFile, MoorDynV1ClumpWeightMapsEveryColumn) {
@@ -392,4 +396,20 @@ TEST(MooringFile, BadInputsNameTheFileAndTheLine) {
                  "expected a number for the REPEAT angle, got 'deg'");
   // Then the checks of the YAML form, with the file's line.
   expect_refused("anchor-below-seabed", v2_crowfoot, 11, "point 'point 1' is below the seabed", 150.0);
+}
+
+TEST(MooringFile, TheCatenaryBalancesAFilesConnectPoints) {
+  const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
+                                   {});
+  const meshes::Water water{350.0, 1025.0, 9.80665};
+  const tdsim::CatenaryMooring mooring(structure, tdsim::read_mooring_file(written("map-bridle", map_bridle), 350.0),
+                                       water);
+  const Eigen::VectorXd f = mooring.force_at(Eigen::VectorXd::Zero(6));
+  EXPECT_LT(f.head<2>().norm(), 1e-6 * std::abs(f[2]));  // three bridles at 120°
+  EXPECT_LT(f[2], 0.0);
+  const auto lines = mooring.report(Eigen::VectorXd::Zero(6));
+  ASSERT_EQ(lines.size(), 9u);
+  EXPECT_NEAR(lines[1].fairlead_tension, lines[2].fairlead_tension, 1e-6 * lines[1].fairlead_tension);  // ±y legs
+  for (std::size_t i = 3; i < 9; ++i)
+    EXPECT_NEAR(lines[i].fairlead_tension, lines[i % 3].fairlead_tension, 1e-6 * lines[i % 3].fairlead_tension) << i;
 }
