@@ -25,7 +25,16 @@ output: pitching
 YAML
 OMP_NUM_THREADS=2 build/bin/bemgen "$work/case.yaml" --quiet
 sed -e "s|database: ../../out/windwec/pitching|database: $work/pitching|" -e "s|substructure: substructure-pitching.yaml|substructure: $work/substructure-pitching.yaml|" \
-    -e "s|file: ../../out/windwec/pitching.out|file: $work/pitching.out|" examples/windwec/hydro-pitching.yaml >"$work/model.yaml"
+    -e "s|file: ../../out/windwec/pitching.out|file: $work/pitching.out|" examples/windwec/hydro-pitching.yaml |
+  awk '/^mooring:/ {skip = 1} /^waves:/ {skip = 0} !skip' >"$work/model.yaml"
+# The linear OC3 mooring (the catenary needs a seabed, and scripts/bench_tdsim_mooring.sh measures it).
+cat >>"$work/model.yaml" <<'YAML'
+mooring:
+  type: linear
+  stiffness: {surge: 41180, sway: 41180, heave: 11940, roll: 3.111e8, pitch: 3.111e8,
+              yaw: 1.156e7, surge-pitch: -2.821e6, sway-roll: 2.821e6}
+  force: {heave: -1.607e6}
+YAML
 printf '%-12s %10s %12s %14s %12s\n' radiation steps "wall (s)" "steps/s" "× real time"
 for radiation in state-space convolution; do
   json=$(OMP_NUM_THREADS=1 taskset -c 0 build/bin/tdsim run "$work/model.yaml" --set hydro.radiation=$radiation --json --quiet)
