@@ -207,3 +207,48 @@ TEST(CatenaryMooring, Oc3SurgeDecayPeriodIsOc3s) {
   EXPECT_GT(decay.period, 100.0);
   EXPECT_LT(decay.period, 150.0);
 }
+
+TEST(CatenaryMooring, FairleadTensionInARegularWaveIsTheFrequencyDomains) {
+  // Two routes to line 1's tension oscillation in 2 m / 10 s waves on examples/oc3/moored.yaml (real
+  // WAMIT files, drag off so that the model is linear but for the lines): the time-domain run's
+  // FAIRTEN1 amplitude at the wave's frequency, and the RAO (exact A, B, X at ω) projected on
+  // the tension's gradient at the static equilibrium (central differences of the catenary).
+  const auto data = test::shared_data();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("catenary-regular");
+  const tdsim::System system(tdsim::load_model_config(
+      test::source_dir() / "examples/oc3/moored.yaml",
+      {"hydro.database=" + (data / "oc3/Spar").string(), "hydro.drag_members=[]",
+       "simulation={duration: 400, dt: 0.025, integrator: rk4, ramp: 20, discard: 150}",
+       "output.file=" + (dir / "moored.out").string()}));
+  const auto result = tdsim::simulate(system, system.initial_state(), tdsim::run_options(system));
+  std::size_t fairten = 0;
+  while (result.channels[fairten].name != "FAIRTEN1") ++fairten;
+  // The first harmonic over the last 25 wave periods: the slow surge transient the ramp started
+  // (123 s, 7 % damping) is still there, and the catenary adds harmonics of its own.
+  const double omega = 2.0 * 3.14159265358979 / 10.0;
+  std::complex<double> harmonic = 0.0;
+  int samples = 0;
+  for (const auto& row : result.rows) {
+    if (row[0] < 150.0 || row[0] >= 400.0) continue;
+    harmonic += row[fairten] * std::exp(std::complex<double>(0.0, -omega * row[0]));
+    ++samples;
+  }
+  const double time_domain = 2.0 * std::abs(harmonic) / samples;
+
+  const Eigen::VectorXd q0 = tdsim::static_equilibrium(system).offsets;
+  const Eigen::VectorXcd rao = tdsim::response_amplitude(system, omega, q0);
+  const auto& config = system.config();
+  const tdsim::CatenaryMooring lines(system.structure(), config.mooring.system, config.substructure.water);
+  std::complex<double> tension = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    const double h = j < 3 ? 1e-3 : 1e-5;
+    Eigen::VectorXd q = q0;
+    q[j] += h;
+    const double plus = lines.report(q)[0].fairlead_tension;
+    q[j] -= 2.0 * h;
+    tension += (plus - lines.report(q)[0].fairlead_tension) / (2.0 * h) * rao[j];
+  }
+  const double frequency_domain = 1.0 * std::abs(tension);  // per metre of amplitude; H = 2 m
+  EXPECT_NEAR(time_domain, frequency_domain, 0.02 * frequency_domain);
+}
