@@ -338,22 +338,7 @@ MooringSystem parse_mooring_system(const ConfigNode& node, double depth) {
     angle_deg = r->number("angle_deg");
   }
   MooringSystem m = base;
-  for (int k = 1; k < count; ++k) {
-    const Eigen::Matrix3d turn =
-        Eigen::AngleAxisd(k * angle_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const int offset = static_cast<int>(m.points.size());
-    for (auto p : base.points) {
-      p.name = fmt::format("{}/{}", p.name, k + 1);
-      p.position = turn * p.position;
-      m.points.push_back(p);
-    }
-    for (auto l : base.lines) {
-      l.name = fmt::format("{}/{}", l.name, k + 1);
-      l.from += offset;
-      l.to += offset;
-      m.lines.push_back(l);
-    }
-  }
+  for (int k = 1; k < count; ++k) m.add_copy(base, k * angle_deg * std::numbers::pi / 180.0, k + 1);
   return m;
 }
 

@@ -225,20 +225,7 @@ class Reader {
     MooringSystem m = system_;
     for (std::size_t k = 0; k < repeat_deg_.size(); ++k) {
       // MAP++ turns each copy clockwise seen from above (x' = x cos a + y sin a).
-      const Eigen::Matrix3d turn =
-          Eigen::AngleAxisd(-repeat_deg_[k] * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const int offset = static_cast<int>(m.points.size());
-      for (auto p : system_.points) {
-        p.name = fmt::format("{}/{}", p.name, k + 2);
-        p.position = turn * p.position;
-        m.points.push_back(p);
-      }
-      for (auto l : system_.lines) {
-        l.name = fmt::format("{}/{}", l.name, k + 2);
-        l.from += offset;
-        l.to += offset;
-        m.lines.push_back(l);
-      }
+      m.add_copy(system_, -repeat_deg_[k] * std::numbers::pi / 180.0, static_cast<int>(k) + 2);
     }
     m.validate(depth_);
     return m;

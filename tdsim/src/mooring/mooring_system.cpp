@@ -2,11 +2,28 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "meshes/error.hpp"
 
 namespace tdsim {
+
+void MooringSystem::add_copy(const MooringSystem& base, double angle, int copy) {
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const int offset = static_cast<int>(points.size());
+  for (auto p : base.points) {
+    p.name = fmt::format("{}/{}", p.name, copy);
+    p.position = turn * p.position;
+    points.push_back(p);
+  }
+  for (auto l : base.lines) {
+    l.name = fmt::format("{}/{}", l.name, copy);
+    l.from += offset;
+    l.to += offset;
+    lines.push_back(l);
+  }
+}
 
 void MooringSystem::validate(double seabed_depth) const {
   const auto fail = [&](const std::string& where, const std::string& what) {

@@ -63,6 +63,10 @@ struct MooringSystem {
   LumpedOptions lumped;
   std::string source;  ///< the file (or model file) it came from, for messages
 
+  /// Appends `base`'s points and lines turned by `angle` (rad, about the z axis, counter-clockwise
+  /// seen from above), each named "name/copy".
+  void add_copy(const MooringSystem& base, double angle, int copy);
+
   /// InputError naming the line, point or key unless the numbers can make a mooring: positive
   /// lengths, segments, EA, diameters and masses; lines between two different points; every connect
   /// point held by a line; `seabed_depth` (m, > 0, or ∞) below every point.
