@@ -8,7 +8,7 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/hydro/radiation/convolution.cpp src/hydro/radiation/memory.cpp src/hydro/radiation/nnls.cpp
                   src/hydro/radiation/passivity.cpp src/hydro/radiation/retardation.cpp
                   src/hydro/radiation/state_space.cpp src/hydro/radiation/state_space_fit.cpp src/mooring/catenary.cpp
-                  src/mooring/catenary_mooring.cpp src/mooring/mooring_system.cpp
+                  src/mooring/catenary_mooring.cpp src/mooring/lumped_mooring.cpp src/mooring/mooring_system.cpp
                   src/pto/power_take_off.cpp)
 target_include_directories(tdsim PUBLIC include)
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.
@@ -21,3 +21,7 @@ target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11)
 # Benchmark of the radiation memory (scripts/bench_tdsim_radiation.sh); not built by default.
 add_executable(bench_tdsim_radiation EXCLUDE_FROM_ALL bench/bench_radiation.cpp)
 target_link_libraries(bench_tdsim_radiation PRIVATE tdsim project_options)
+
+# Benchmark of the mooring lines (scripts/bench_tdsim_mooring.sh); not built by default.
+add_executable(bench_tdsim_mooring EXCLUDE_FROM_ALL bench/bench_mooring.cpp)
+target_link_libraries(bench_tdsim_mooring PRIVATE tdsim project_options)

@@ -9,12 +9,15 @@
 #include "tdsim/hydro/wave_excitation.hpp"
 #include "tdsim/linear_terms.hpp"
 #include "tdsim/mooring/catenary_mooring.hpp"
+#include "tdsim/mooring/lumped_mooring.hpp"
 #include "tdsim/pto/power_take_off.hpp"
 
 namespace tdsim {
 
 std::vector<int> wave_samplings(const ModelConfig& config, int dofs) {
-  return {1, dofs, MorisonDrag::wave_sampling_count(config.hydro.drag_members)};
+  const bool lumped = config.mooring.type == Mooring::Type::Lumped && config.mooring.system.lumped.wave_kinematics;
+  return {1, dofs, lumped ? LumpedMooring::wave_sampling_count(config.mooring.system) : 0,
+          MorisonDrag::wave_sampling_count(config.hydro.drag_members)};
 }
 
 Eigen::MatrixXd resolve_matrix(const Structure& structure, const NamedMatrix& m) {
@@ -59,7 +62,10 @@ Components build_components(const ModelConfig& config, const Structure& structur
   if (config.mooring.type == Mooring::Type::Catenary) {
     list.push_back(std::make_unique<CatenaryMooring>(structure, config.mooring.system, config.substructure.water));
   } else if (config.mooring.type == Mooring::Type::Lumped) {
-    throw meshes::InputError(fmt::format("{}: lumped-mass mooring lines are not built yet", config.mooring.system.source));
+    Eigen::VectorXd initial = Eigen::VectorXd::Zero(n);  // the lines settle at the run's initial offsets
+    for (const auto& e : config.initial.entries) initial[structure.dof_index(e.row, e.where)] = e.value;
+    list.push_back(std::make_unique<LumpedMooring>(structure, config.mooring.system, config.substructure.water, waves,
+                                                   initial, notes));
   }
   Eigen::VectorXd mooring_force = Eigen::VectorXd::Zero(n);
   for (const auto& e : config.mooring.force.entries) mooring_force[structure.dof_index(e.row, e.where)] += e.value;

@@ -158,8 +158,9 @@ int run_decay(const Common& c, const std::string& dof, double offset, double dur
   for (int k : dofs) {
     const double given = std::isnan(offset) ? 1.0 : offset;  // m or deg
     const double value = probe.dof_is_rotation(k) ? given * pi / 180.0 : given;
-    auto state = probe.initial_state();
-    state.q[k] = value;
+    Eigen::VectorXd offsets = Eigen::VectorXd::Zero(probe.dof_count());
+    offsets[k] = value;
+    const auto state = probe.initial_state(offsets);
     auto options = tdsim::run_options(probe);
     options.output_dt = 0.0;
     options.keep_dofs = true;

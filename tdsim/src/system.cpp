@@ -256,12 +256,16 @@ void System::note_table_range() {
 System::~System() = default;
 
 State System::initial_state() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(dof_count());
+  for (const auto& e : config_.initial.entries) q[dof_index(e.row, e.where)] = e.value;
+  return initial_state(q);
+}
+
+State System::initial_state(const Eigen::VectorXd& offsets) const {
   State s;
-  const int n = dof_count();
-  s.q = Eigen::VectorXd::Zero(n);
-  s.v = Eigen::VectorXd::Zero(n);
+  s.q = offsets;
+  s.v = Eigen::VectorXd::Zero(dof_count());
   s.x = Eigen::VectorXd::Zero(state_count_);
-  for (const auto& e : config_.initial.entries) s.q[dof_index(e.row, e.where)] = e.value;
   const Context c(s.t, s.q, s.v, structure_);
   for (const auto& component : components_) s.discrete.push_back(component->initial_discrete_state(c));
   s.updates.assign(components_.size(), 0);

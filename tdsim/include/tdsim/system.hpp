@@ -57,6 +57,9 @@ class System {
 
   /// At rest (or the model's initial offsets), every component's states initialised.
   State initial_state() const;
+  /// At rest at the DOFs `offsets` (m, rad), every component's states initialised there (a free
+  /// decay's start: the mooring lines settle at the offset).
+  State initial_state(const Eigen::VectorXd& offsets) const;
   /// q̈ and ẋ at the continuous state `s` with the components' discrete states held at `discrete`;
   /// `w.force` keeps the generalized force.
   void rates(const ContinuousState& s, const std::vector<std::any>& discrete, Eigen::VectorXd& acceleration,

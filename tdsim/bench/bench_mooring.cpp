@@ -1,0 +1,120 @@
+// Mooring benchmark (not a test), on the OC3-Hywind lines (3 × 902.2 m chain; the MoorDyn deck's
+// hydrodynamics and 20 segments): (a) one quasi-static evaluation of the 3 catenaries, warm-started
+// from the last solution, as tdsim's add_loads does at every stage; (b) one step of the lumped-mass
+// lines' own RK4 (4 evaluations of the nodes' equations of motion and the stage updates) for 3 × 20
+// segments, and a flop estimate per step. Usage: bench_tdsim_mooring <source dir>. Wall times, one core.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "meshes/substructure.hpp"
+#include "tdsim/integrators.hpp"
+#include "tdsim/mooring/lumped_mooring.hpp"
+
+namespace {
+
+template <class F>
+double seconds_per_call(F&& call, int repeats) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < repeats; ++r) call();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
+}
+
+tdsim::MooringSystem oc3_lines() {
+  tdsim::MooringSystem m;
+  m.source = "bench";
+  tdsim::MooringLineType chain;
+  chain.name = "chain";
+  chain.diameter = 0.09;
+  chain.mass_per_length = 77.7066;
+  chain.ea = 384.243e6;
+  chain.cdn = 1.6;
+  chain.cdt = 0.1;
+  chain.can = 1.0;
+  chain.internal_damping = -0.8;
+  m.types.push_back(chain);
+  for (int k = 0; k < 3; ++k) {
+    const double a = k * 2.0 * std::numbers::pi / 3.0;
+    tdsim::MooringPoint anchor, fairlead;
+    anchor.kind = tdsim::MooringPoint::Kind::Fixed;
+    anchor.name = fmt::format("anchor {}", k + 1);
+    anchor.position = {853.87 * std::cos(a), 853.87 * std::sin(a), -320.0};
+    fairlead.kind = tdsim::MooringPoint::Kind::Vessel;
+    fairlead.name = fmt::format("fairlead {}", k + 1);
+    fairlead.position = {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0};
+    m.points.push_back(anchor);
+    m.points.push_back(fairlead);
+    tdsim::MooringLine line;
+    line.name = fmt::format("line {}", k + 1);
+    line.from = 2 * k;
+    line.to = 2 * k + 1;
+    line.length = 902.2;
+    line.segments = 20;
+    m.lines.push_back(line);
+  }
+  return m;
+}
+
+// Floating-point operations of one evaluation, counted from LumpedMooring's loops: per segment the
+// chord, its length and direction, strain, strain rate and axial force; per node the tangent, the
+// relative velocity split into normal and tangential parts, both drags, the weight, the seabed test
+// and the closed-form inverse of the mass matrix; per state value RK4's stage and final updates.
+constexpr int kFlopsPerSegment = 32, kFlopsPerNode = 75, kFlopsPerStateValue = 14;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    fmt::print(stderr, "usage: bench_tdsim_mooring <source dir>\n");
+    return 2;
+  }
+  const meshes::Water sea{320.0, 1025.0, 9.80665};
+  const tdsim::Structure structure(
+      meshes::load_substructure(std::filesystem::path(argv[1]) / "examples/oc3/substructure.yaml"), {});
+  const auto system = oc3_lines();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6), v = Eigen::VectorXd::Zero(6), force = Eigen::VectorXd::Zero(6);
+  std::vector<double> scratch;
+  Eigen::VectorXd none;
+
+  const tdsim::CatenaryMooring catenary(structure, system, sea);
+  const std::any held = catenary.initial_discrete_state(tdsim::Context(0.0, q, v, structure));
+  long call = 0;
+  const double quasi_static = seconds_per_call(
+      [&] {
+        q[0] = 0.01 * double(call++ % 16);  // a trial surge a few cm from the warm start
+        const tdsim::Context c(0.0, q, v, structure);
+        tdsim::Loads loads(force, c);
+        catenary.add_loads(c, none, held, loads, none, scratch);
+      },
+      200000);
+  fmt::print("quasi-static, 3 OC3 catenaries warm-started: {:.2f} us per evaluation (checksum {:.6g} N)\n",
+             quasi_static * 1e6, force[0]);
+
+  const tdsim::Waves still;
+  const tdsim::WaveField waves(still, 0.0, 0.0, sea.depth, sea.gravity);
+  std::vector<std::string> notes;
+  q.setZero();
+  const tdsim::LumpedMooring lumped(structure, system, sea, waves, q, notes);
+  const auto settled =
+      std::any_cast<tdsim::LumpedMooring::Lines>(lumped.initial_discrete_state(tdsim::Context(0.0, q, v, structure)));
+  const auto ode = lumped.held_platform_ode(q);
+  const auto integrator = tdsim::make_integrator("rk4", "bench");
+  Eigen::VectorXd y = settled.state, dydt;
+  const double h = lumped.line_step();
+  const double rhs = seconds_per_call([&] { ode->rates(0.0, y, dydt); }, 200000);
+  const double step = seconds_per_call([&] { integrator->step(*ode, 0.0, y, h); }, 50000);
+  int segments = 0, nodes = 0;
+  for (const auto& l : system.lines) {
+    segments += l.segments;
+    nodes += l.segments + 1;
+  }
+  const double flops =
+      4.0 * (kFlopsPerSegment * segments + kFlopsPerNode * nodes) + kFlopsPerStateValue * static_cast<double>(y.size());
+  fmt::print(
+      "lumped, 3 x 20 segments ({} states, own step {:.3g} s): {:.2f} us per evaluation, {:.2f} us per RK4 step, "
+      "~{:.1f} kflop per step ({:.2f} Gflop/s); checksum {:.6g} m\n",
+      y.size(), h, rhs * 1e6, step * 1e6, flops * 1e-3, flops / step * 1e-9, y.head(3).sum());
+  return 0;
+}
