@@ -2,11 +2,13 @@
 // hydrodynamics and 20 segments): (a) one quasi-static evaluation of the 3 catenaries, warm-started
 // from the last solution, as tdsim's add_loads does at every stage; (b) one step of the lumped-mass
 // lines' own RK4 (4 evaluations of the nodes' equations of motion and the stage updates) for 3 × 20
-// segments, and a flop estimate per step. Usage: bench_tdsim_mooring <source dir>. Wall times, one core.
+// segments, and a flop estimate per step. Usage: bench_tdsim_mooring <source dir>. Times per call, wall and CPU, one
+// core.
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "meshes/substructure.hpp"
@@ -15,11 +17,18 @@
 
 namespace {
 
+/// Wall and CPU seconds per call: on a busy machine the CPU time is what the code costs.
+struct Timing {
+  double wall, cpu;
+};
+
 template <class F>
-double seconds_per_call(F&& call, int repeats) {
+Timing seconds_per_call(F&& call, int repeats) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   for (int r = 0; r < repeats; ++r) call();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats;
+  const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats, cpu / repeats};
 }
 
 tdsim::MooringSystem oc3_lines() {
@@ -81,16 +90,18 @@ int main(int argc, char** argv) {
   const tdsim::CatenaryMooring catenary(structure, system, sea);
   const std::any held = catenary.initial_discrete_state(tdsim::Context(0.0, q, v, structure));
   long call = 0;
-  const double quasi_static = seconds_per_call(
+  const Timing quasi_static = seconds_per_call(
       [&] {
         q[0] = 0.01 * double(call++ % 16);  // a trial surge a few cm from the warm start
         const tdsim::Context c(0.0, q, v, structure);
+        force.setZero();
         tdsim::Loads loads(force, c);
         catenary.add_loads(c, none, held, loads, none, scratch);
       },
       200000);
-  fmt::print("quasi-static, 3 OC3 catenaries warm-started: {:.2f} us per evaluation (checksum {:.6g} N)\n",
-             quasi_static * 1e6, force[0]);
+  fmt::print(
+      "quasi-static, 3 OC3 catenaries warm-started: {:.2f} us per evaluation ({:.2f} us CPU; surge force {:.6g} N)\n",
+      quasi_static.wall * 1e6, quasi_static.cpu * 1e6, force[0]);
 
   const tdsim::Waves still;
   const tdsim::WaveField waves(still, 0.0, 0.0, sea.depth, sea.gravity);
@@ -103,8 +114,8 @@ int main(int argc, char** argv) {
   const auto integrator = tdsim::make_integrator("rk4", "bench");
   Eigen::VectorXd y = settled.state, dydt;
   const double h = lumped.line_step();
-  const double rhs = seconds_per_call([&] { ode->rates(0.0, y, dydt); }, 200000);
-  const double step = seconds_per_call([&] { integrator->step(*ode, 0.0, y, h); }, 50000);
+  const Timing rhs = seconds_per_call([&] { ode->rates(0.0, y, dydt); }, 200000);
+  const Timing step = seconds_per_call([&] { integrator->step(*ode, 0.0, y, h); }, 50000);
   int segments = 0, nodes = 0;
   for (const auto& l : system.lines) {
     segments += l.segments;
@@ -113,8 +124,9 @@ int main(int argc, char** argv) {
   const double flops =
       4.0 * (kFlopsPerSegment * segments + kFlopsPerNode * nodes) + kFlopsPerStateValue * static_cast<double>(y.size());
   fmt::print(
-      "lumped, 3 x 20 segments ({} states, own step {:.3g} s): {:.2f} us per evaluation, {:.2f} us per RK4 step, "
-      "~{:.1f} kflop per step ({:.2f} Gflop/s); checksum {:.6g} m\n",
-      y.size(), h, rhs * 1e6, step * 1e6, flops * 1e-3, flops / step * 1e-9, y.head(3).sum());
+      "lumped, 3 x 20 segments ({} states, own step {:.3g} s): {:.2f} us per evaluation ({:.2f} us CPU), {:.2f} us per "
+      "RK4 step ({:.2f} us CPU), ~{:.1f} kflop per step ({:.2f} Gflop/s of CPU time); checksum {:.6g} m\n",
+      y.size(), h, rhs.wall * 1e6, rhs.cpu * 1e6, step.wall * 1e6, step.cpu * 1e6, flops * 1e-3,
+      flops / step.cpu * 1e-9, y.head(3).sum());
   return 0;
 }

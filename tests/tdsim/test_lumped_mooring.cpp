@@ -91,18 +91,19 @@ Eigen::VectorXd surge(double x) {
   return q;
 }
 
-/// One sample of a prescribed surge: time, surge, the lines' surge force on the platform, FAIRTEN.
+/// One sample of a prescribed motion: time, the DOF, the lines' force on it, FAIRTEN.
 struct Sample {
   double t, x, force;
   std::vector<double> tension;
 };
 
-/// The lines driven through x(t) = −a cos(ω t) (from rest at −a) for `cycles` periods, updated every
-/// `dt` as tdsim's loop does, sampled every step.
+/// The lines driven through x(t) = −a cos(ω t) in `dof` (from rest at −a) for `cycles` periods,
+/// updated every `dt` as tdsim's loop does, sampled every step.
 std::vector<Sample> drive(const tdsim::LumpedMooring& mooring, const tdsim::Structure& structure, double amplitude,
-                          double frequency, double cycles, double dt) {
+                          double frequency, double cycles, double dt, int dof = 0) {
   const double omega = 2.0 * pi * frequency;
-  Eigen::VectorXd q = surge(-amplitude), v = Eigen::VectorXd::Zero(6);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(6), v = Eigen::VectorXd::Zero(6);
+  q[dof] = -amplitude;
   std::any lines = mooring.initial_discrete_state(tdsim::Context(0.0, q, v, structure));
   std::vector<Sample> out;
   const long steps = std::lround(cycles / frequency / dt);
@@ -110,8 +111,8 @@ std::vector<Sample> drive(const tdsim::LumpedMooring& mooring, const tdsim::Stru
   std::vector<double> scratch;
   for (long i = 0; i <= steps; ++i) {
     const double t = double(i) * dt;
-    q[0] = -amplitude * std::cos(omega * t);
-    v[0] = amplitude * omega * std::sin(omega * t);
+    q[dof] = -amplitude * std::cos(omega * t);
+    v[dof] = amplitude * omega * std::sin(omega * t);
     const tdsim::Context c(t, q, v, structure);
     if (i > 0) mooring.update(c, lines);
     force.setZero();
@@ -119,7 +120,7 @@ std::vector<Sample> drive(const tdsim::LumpedMooring& mooring, const tdsim::Stru
     Eigen::VectorXd none;
     mooring.add_loads(c, none, lines, loads, none, scratch);
     mooring.outputs(c, none, lines, values);
-    out.push_back({t, q[0], force[0], {values[0], values[2], values[4]}});
+    out.push_back({t, q[dof], force[dof], {values[0], values[2], values[4]}});
   }
   return out;
 }
@@ -211,6 +212,33 @@ TEST(LumpedMooring, FastSurgeDissipatesThroughDrag) {
   EXPECT_GT(fast_energy, 20.0 * std::abs(slow_energy)) << slow_energy;
 }
 
+// In a slow sway (10 m at 0.005 Hz) the chain lying on the seabed is pulled sideways; friction
+// (chain's μ = 1) holds it where the frictionless seabed lets it slide.
+TEST(LumpedMooring, SeabedFrictionHoldsTheChainOnTheSeabed) {
+  Fixture f;
+  const auto slide = [&](double friction) {
+    auto lines = oc3_lines();
+    lines.types[0].seabed_friction = friction;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(6), v = Eigen::VectorXd::Zero(6);
+    const tdsim::LumpedMooring lumped(f.structure, lines, sea, f.waves, q, f.notes);
+    std::any state = lumped.initial_discrete_state(tdsim::Context(0.0, q, v, f.structure));
+    const double omega = 2.0 * pi * 0.005;
+    std::vector<double> most(4, 0.0);  // nodes 1 to 3 of line 1, sideways, m
+    for (int i = 1; i <= 2000; ++i) {
+      const double t = 0.05 * i;
+      q[1] = 10.0 * std::sin(omega * t);
+      v[1] = 10.0 * omega * std::cos(omega * t);
+      lumped.update(tdsim::Context(t, q, v, f.structure), state);
+      const auto nodes = lumped.nodes(std::any_cast<const tdsim::LumpedMooring::Lines&>(state), 0);
+      for (std::size_t n = 1; n < 4; ++n) most[n] = std::max(most[n], std::abs(nodes[n].y()));
+    }
+    return most[2];
+  };
+  const double free = slide(0.0), held = slide(1.0);
+  EXPECT_GT(free, 0.5);  // m: 1.08 m at node 2
+  EXPECT_LT(held, 0.5 * free);
+}
+
 TEST(LumpedMooring, ReleasedLineComesToRestOnTheCatenary) {
   Fixture f;
   const tdsim::LumpedMooring lumped(f.structure, oc3_lines(), sea, f.waves, surge(0.0), f.notes);
@@ -298,6 +326,37 @@ TEST(LumpedMooring, WavesMoveTheLinesThroughTheirKinematics) {
   EXPECT_GT(above, 200.0);
   EXPECT_LT(below, -200.0);
   EXPECT_EQ(tdsim::LumpedMooring::wave_sampling_count(oc3_lines()), 6 * 3 * 21);
+}
+
+// Line 1 cut in two halves of 10 segments at a massless connect point is the same line: the point
+// carries the two end nodes' halves of a segment, as an interior node does, and settles where the
+// network catenary puts it, with the single line's tensions.
+TEST(LumpedMooring, AConnectPointJoinsTwoLinesIntoOne) {
+  Fixture f;
+  const auto whole = oc3_lines();
+  auto joined = whole;
+  tdsim::MooringPoint joint;
+  joint.kind = tdsim::MooringPoint::Kind::Connect;
+  joint.name = "joint";
+  joint.position = {430.0, 0.0, -300.0};  // a first guess
+  joined.points.push_back(joint);
+  tdsim::MooringLine upper = joined.lines[0];
+  upper.name = "line 1 upper";
+  upper.from = static_cast<int>(joined.points.size()) - 1;
+  upper.length = 0.5 * 902.2;
+  upper.segments = 10;
+  joined.lines[0].to = upper.from;
+  joined.lines[0].length = 0.5 * 902.2;
+  joined.lines[0].segments = 10;
+  joined.lines.push_back(upper);
+  const Eigen::VectorXd q = surge(0.0);
+  const tdsim::LumpedMooring one(f.structure, whole, sea, f.waves, q, f.notes);
+  const tdsim::LumpedMooring two(f.structure, joined, sea, f.waves, q, f.notes);
+  const auto a = std::any_cast<tdsim::LumpedMooring::Lines>(one.initial_discrete_state({0.0, q, q, f.structure}));
+  const auto b = std::any_cast<tdsim::LumpedMooring::Lines>(two.initial_discrete_state({0.0, q, q, f.structure}));
+  EXPECT_NEAR(b.to_tension[3], a.to_tension[0], 0.002 * a.to_tension[0]);        // at the fairlead
+  EXPECT_NEAR(b.from_tension[0], a.from_tension[0], 0.002 * a.from_tension[0]);  // at the anchor
+  EXPECT_LT((two.nodes(b, 3).front() - one.nodes(a, 0)[10]).norm(), 0.5);        // m
 }
 
 TEST(LumpedMooring, ZeroSegmentsAreRefused) {
