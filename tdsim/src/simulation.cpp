@@ -281,7 +281,7 @@ void write_out(std::ostream& out, const System& system, const RunResult& r) {
 void write_shapes_vtk(std::ostream& out, const std::vector<std::vector<Eigen::Vector3d>>& lines, double t) {
   std::size_t points = 0;
   for (const auto& l : lines) points += l.size();
-  out << "# vtk DataFile Version 3.0\n" << fmt::format("tdsim mooring lines at t = {} s (m)\n", t);
+  out << "# vtk DataFile Version 3.0\n" << fmt::format("tdsim mooring lines at t = {:.6g} s (m)\n", t);
   out << "ASCII\nDATASET POLYDATA\n" << fmt::format("POINTS {} double\n", points);
   for (const auto& l : lines) {
     for (const auto& p : l) out << fmt::format("{} {} {}\n", p.x(), p.y(), p.z());
@@ -300,7 +300,7 @@ void write_shapes_collection(std::ostream& out, const std::vector<std::string>& 
                              const std::vector<double>& times) {
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
   for (std::size_t k = 0; k < files.size(); ++k)
-    out << fmt::format("  <DataSet timestep=\"{}\" part=\"0\" file=\"{}\"/>\n", times[k], files[k]);
+    out << fmt::format("  <DataSet timestep=\"{:.6g}\" part=\"0\" file=\"{}\"/>\n", times[k], files[k]);
   out << "</Collection>\n</VTKFile>\n";
 }
 
