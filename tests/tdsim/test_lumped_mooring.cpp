@@ -155,14 +155,14 @@ TEST(LumpedMooring, SettledLinesAtRestHaveTheCatenarysTensions) {
   EXPECT_NE(f.notes.back().find("settled in"), std::string::npos) << f.notes.back();
 }
 
-// The seabed's fast eigenvalue, −310 1/s (README §5.2), bounds RK4's step at 0.5 × 2.8 / 310 s; a
+// The seabed's fast eigenvalue, −310 1/s (README §5.2), bounds RK4's step at 0.8 × 2.8 / 310 s; a
 // larger `dt` is cut to it, and the lines settle stably there.
 TEST(LumpedMooring, TheOwnStepKeepsToTheStabilityBound) {
   Fixture f;
   auto lines = oc3_lines();
   lines.lumped.dt = 1.0;
   const tdsim::LumpedMooring lumped(f.structure, lines, sea, f.waves, surge(0.0), f.notes);
-  EXPECT_NEAR(lumped.line_step(), 0.5 * 2.8 / 310.2, 1e-5);
+  EXPECT_NEAR(lumped.line_step(), 0.8 * 2.8 / 310.2, 1e-5);
   const Eigen::VectorXd q = surge(0.0);
   std::any state = lumped.initial_discrete_state(tdsim::Context(0.0, q, q, f.structure));
   for (int i = 1; i <= 200; ++i) lumped.update(tdsim::Context(0.05 * i, q, q, f.structure), state);

@@ -119,6 +119,15 @@ CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, st
   return out;
 }
 
+CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, const CatenarySolution& previous) {
+  Eigen::Vector2d guess(previous.horizontal, previous.vertical);
+  if (!previous.slack && previous.horizontal > 0.0) {
+    const Eigen::Vector2d predicted = guess + previous.stiffness * (Eigen::Vector2d(l, h) - previous.span);
+    if (predicted[0] > 0.5 * guess[0] && predicted.allFinite()) guess = predicted;
+  }
+  return solve_catenary(line, l, h, guess);
+}
+
 Eigen::Vector2d catenary_profile(const CatenaryLine& line, const CatenarySolution& sol, double s) {
   const double L = line.length, w = line.weight, ea = line.axial_stiffness, cb = line.seabed_friction;
   const double H = sol.horizontal;

@@ -71,9 +71,8 @@ CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Ve
   }
   const double l = std::hypot(d.x(), d.y());
   out.direction = l > 0.0 ? Eigen::Vector3d(d.x() / l, d.y() / l, 0.0) : Eigen::Vector3d::UnitX();
-  std::optional<Eigen::Vector2d> start;
-  if (guess) start = Eigen::Vector2d(guess->horizontal, guess->vertical);
-  out.solution = solve_catenary(catenary, l, std::max(d.z(), 0.0), start);
+  out.solution = guess ? solve_catenary(catenary, l, std::max(d.z(), 0.0), *guess)
+                       : solve_catenary(catenary, l, std::max(d.z(), 0.0));
   const auto& s = out.solution;
   const Eigen::Vector3d& e = out.direction;
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();

@@ -16,7 +16,7 @@ namespace {
 /// Of the explicit method's stability limit, the share the lines' step uses: the drag and the
 /// mixing of axial, transverse and seabed motions make the real eigenvalues somewhat larger than
 /// the single-mode estimates.
-constexpr double kStabilityMargin = 0.5;
+constexpr double kStabilityMargin = 0.8;
 
 }  // namespace
 
@@ -321,7 +321,8 @@ LumpedMooring::LumpedMooring(const Structure& structure, const MooringSystem& sy
     rate = std::max(rate, 2.0 * std::sqrt(point_stiffness[i] / (point_mass[i] + p.mass + rho * p.ca_volume)));
   }
   const double limit = make_integrator("rk4", system.source)->stability_limit();
-  step_ = std::min(system.lumped.dt, kStabilityMargin * limit / rate);
+  const double bound = kStabilityMargin * limit / rate;
+  step_ = system.lumped.dt > 0.0 ? std::min(system.lumped.dt, bound) : bound;
 
   // The undisturbed velocity and acceleration at every node's quasi-static position at rest.
   const Lines rest = quasi_static_lines(Eigen::VectorXd::Zero(structure.dof_count()));

@@ -46,6 +46,10 @@ CatenarySpan catenary_span(const CatenaryLine& line, double horizontal, double v
 CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h,
                                 std::optional<Eigen::Vector2d> guess = {});
 
+/// Warm-started from the solution at a nearby span: its stiffness predicts (H, V) at (l, h), so a
+/// small move costs one evaluation of the equations.
+CatenarySolution solve_catenary(const CatenaryLine& line, double l, double h, const CatenarySolution& previous);
+
 /// The point of the line at unstretched arc length s ∈ [0, L] from its lower end: (horizontal
 /// distance from the lower end, height above it), m.
 Eigen::Vector2d catenary_profile(const CatenaryLine& line, const CatenarySolution& solution, double s);

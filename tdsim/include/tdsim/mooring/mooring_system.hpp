@@ -46,7 +46,7 @@ struct MooringLine {
 
 /// The lumped-mass model's numerics, as MoorDyn's "solver options" (its defaults).
 struct LumpedOptions {
-  double dt = 0.001;                ///< the lines' own time step, s (dtM)
+  double dt = 0.0;                  ///< the lines' longest own time step, s (dtM; 0: the stability bound)
   double seabed_stiffness = 3e6;    ///< Pa/m (kbot): per unit contact area (segment length × diameter)
   double seabed_damping = 3e5;      ///< Pa s/m (cbot)
   double settle_duration = 60.0;    ///< the longest settling before t = 0, s (TmaxIC)
