@@ -9,7 +9,7 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/hydro/radiation/passivity.cpp src/hydro/radiation/retardation.cpp
                   src/hydro/radiation/state_space.cpp src/hydro/radiation/state_space_fit.cpp src/mooring/catenary.cpp
                   src/mooring/catenary_mooring.cpp src/mooring/mooring_file.cpp src/mooring/mooring_system.cpp
-                  src/pto/power_take_off.cpp)
+                  src/pto/power_take_off.cpp src/wind/bts_file.cpp src/wind/kaimal.cpp src/wind/wind_field.cpp)
 target_include_directories(tdsim PUBLIC include)
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.
 target_link_libraries(tdsim PUBLIC shapefn wamit_format PRIVATE project_options PkgConfig::FFTW3)
@@ -21,3 +21,6 @@ target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11)
 # Benchmark of the radiation memory (scripts/bench_tdsim_radiation.sh); not built by default.
 add_executable(bench_tdsim_radiation EXCLUDE_FROM_ALL bench/bench_radiation.cpp)
 target_link_libraries(bench_tdsim_radiation PRIVATE tdsim project_options)
+# Benchmark of the Kaimal generator and the full-field lookup (scripts/bench_tdsim_wind.sh).
+add_executable(bench_tdsim_wind EXCLUDE_FROM_ALL bench/bench_wind.cpp)
+target_link_libraries(bench_tdsim_wind PRIVATE tdsim project_options)
