@@ -160,8 +160,9 @@ WindGrid generate_kaimal(const KaimalTurbulence& r) {
           fmt::format("hub_height must be > 0 m, not {}", r.hub_height));
   require(r.ny >= 2 && r.nz >= 2 && r.ny <= 1000 && r.nz <= 1000,
           fmt::format("the grid needs 2 to 1000 points across and up, not {} × {}", r.ny, r.nz));
-  require(r.width > 0.0 && r.height > 0.0,
+  require(r.width > 0.0 && r.height > 0.0 && std::isfinite(r.width) && std::isfinite(r.height),
           fmt::format("the grid's width and height must be > 0 m, not {} × {}", r.width, r.height));
+  require(std::isfinite(r.shear_exponent), fmt::format("shear_exponent must be a number, not {}", r.shear_exponent));
   require(r.hub_height - 0.5 * r.height > 0.0,
           fmt::format("the grid's bottom, hub_height − height/2 = {} m, must be above the still water line",
                       r.hub_height - 0.5 * r.height));
@@ -170,10 +171,11 @@ WindGrid generate_kaimal(const KaimalTurbulence& r) {
   require(r.coherence_tolerance > 0.0 && r.coherence_tolerance < 1.0,
           fmt::format("coherence_tolerance must lie between 0 and 1, not {}", r.coherence_tolerance));
   const double values = 3.0 * r.ny * r.nz * std::ceil(r.duration / r.time_step);
-  require(values * sizeof(float) <= 16.0 * 1024 * 1024 * 1024,
-          fmt::format("{} × {} points over {} s every {} s would hold {:.0f} MB; use a coarser grid, a longer time "
-                      "step or a shorter (periodic) field",
-                      r.ny, r.nz, r.duration, r.time_step, values * sizeof(float) / 1048576.0));
+  require(
+      values * sizeof(float) <= 16.0 * 1024 * 1024 * 1024,
+      fmt::format("{} × {} points over {} s every {} s would hold {:.0f} MB, above the 16 GB a field may hold; use a "
+                  "coarser grid, a longer time step or a shorter (periodic) field",
+                  r.ny, r.nz, r.duration, r.time_step, values * sizeof(float) / 1048576.0));
 
   const IecTurbulence iec = iec_turbulence(r.turbulence_class, r.hub_speed, r.hub_height);
   const int ny = r.ny, nz = r.nz, n = ny * nz;
