@@ -211,21 +211,22 @@ TEST(Wind, KaimalSpectraPerOctaveBand) {
 }
 
 TEST(Wind, KaimalCoherenceIsIec) {
-  // The u coherence Re Σ X₁X₂* / √(Σ|X₁|² Σ|X₂|²) between the hub and points 5, 10 and 20 m across, in
-  // the band [0.8, 1.25] f₀ around where the IEC model is ~0.5 (f₀ = 0.63 m/s / r), over 16 seeds;
-  // against the model's density-weighted mean over the same bins.
+  // The u coherence Re Σ X₁X₂* / √(Σ|X₁|² Σ|X₂|²) between the hub and points 5 m across, 10 m up and
+  // 18 m diagonally (15 m across, 10 m up), in the band [0.8, 1.25] f₀ around where the IEC model is
+  // ~0.5 (f₀ = 0.63 m/s / r), over 16 seeds; against the model's density-weighted mean over those bins.
   const tdsim::IecTurbulence iec = tdsim::iec_turbulence(tdsim::TurbulenceClass::B, 11.0, 90.0);
   const int seeds = 16;
-  const std::array<int, 3> offsets = {1, 2, 4};  // grid steps of 5 m from the hub at iy = 4
+  const std::array<std::array<int, 2>, 3> offsets = {{{1, 0}, {0, 2}, {3, 2}}};  // 5 m grid steps from the hub
+  auto separation = [&](int j) { return 5.0 * std::hypot(offsets[j][0], offsets[j][1]); };
   std::array<double, 3> cross{}, hub{}, other{};
   double df = 0.0;
   for (int s = 0; s < seeds; ++s) {
-    const tdsim::WindGrid g = tdsim::generate_kaimal(paper_case(9, 3, 40.0, 10.0, 200 + s));
+    const tdsim::WindGrid g = tdsim::generate_kaimal(paper_case(9, 5, 40.0, 20.0, 200 + s));
     df = 1.0 / (g.nt * g.dt);
-    const auto x0 = spectrum(g, 4, 1, 0);
+    const auto x0 = spectrum(g, 4, 2, 0);
     for (int j = 0; j < 3; ++j) {
-      const double f0 = 0.632 / (5.0 * offsets[j]);
-      const auto x1 = spectrum(g, 4 + offsets[j], 1, 0);
+      const double f0 = 0.632 / separation(j);
+      const auto x1 = spectrum(g, 4 + offsets[j][0], 2 + offsets[j][1], 0);
       for (auto k = static_cast<long>(std::ceil(0.8 * f0 / df)); k * df <= 1.25 * f0; ++k) {
         cross[j] += (x0[k] * std::conj(x1[k])).real();
         hub[j] += std::norm(x0[k]);
@@ -234,7 +235,7 @@ TEST(Wind, KaimalCoherenceIsIec) {
     }
   }
   for (int j = 0; j < 3; ++j) {
-    const double r = 5.0 * offsets[j], f0 = 0.632 / r;
+    const double r = separation(j), f0 = 0.632 / r;
     double weighted = 0.0, weights = 0.0;
     for (auto k = static_cast<long>(std::ceil(0.8 * f0 / df)); k * df <= 1.25 * f0; ++k) {
       weighted += tdsim::kaimal_density(iec, 0, k * df) * tdsim::iec_coherence(iec, k * df, r);
