@@ -216,11 +216,11 @@ TEST(CatenaryMooring, FairleadTensionInARegularWaveIsTheFrequencyDomains) {
   const auto data = test::shared_data();
   if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
   const auto dir = test::scratch_dir("catenary-regular");
-  const tdsim::System system(tdsim::load_model_config(
-      test::source_dir() / "examples/oc3/moored.yaml",
-      {"hydro.database=" + (data / "oc3/Spar").string(), "hydro.drag_members=[]",
-       "simulation={duration: 400, dt: 0.025, integrator: rk4, ramp: 20, discard: 150}",
-       "output.file=" + (dir / "moored.out").string()}));
+  const tdsim::System system(
+      tdsim::load_model_config(test::source_dir() / "examples/oc3/moored.yaml",
+                               {"hydro.database=" + (data / "oc3/Spar").string(), "hydro.drag_members=[]",
+                                "simulation={duration: 400, dt: 0.025, integrator: rk4, ramp: 20, discard: 150}",
+                                "output.file=" + (dir / "moored.out").string()}));
   const auto result = tdsim::simulate(system, system.initial_state(), tdsim::run_options(system));
   std::size_t fairten = 0;
   while (result.channels[fairten].name != "FAIRTEN1") ++fairten;
@@ -251,4 +251,29 @@ TEST(CatenaryMooring, FairleadTensionInARegularWaveIsTheFrequencyDomains) {
   }
   const double frequency_domain = 1.0 * std::abs(tension);  // per metre of amplitude; H = 2 m
   EXPECT_NEAR(time_domain, frequency_domain, 0.02 * frequency_domain);
+}
+
+TEST(CatenaryMooring, AStagesPredictionIsTheSolvedForce) {
+  // Within a step the lines take the first-order prediction from the last accepted step: at the
+  // centimetres an integrator's stage moves, it equals the exact solve to 1e-6 of the loads; past
+  // 1e-3 of the line's length (0.9 m) the stage solves.
+  const tdsim::Structure structure(meshes::load_substructure(test::source_dir() / "examples/oc3/substructure.yaml"),
+                                   {});
+  const tdsim::CatenaryMooring mooring(structure, oc3_lines(), meshes::Water{320.0, 1025.0, 9.80665});
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(6);
+  const std::any held = mooring.initial_discrete_state(tdsim::Context(0.0, rest, rest, structure));
+  for (const double move : {0.02, 5.0}) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
+    q << move, -0.5 * move, 0.2 * move, 1e-3 * move, -2e-3 * move, 1e-3 * move;
+    const tdsim::Context c(0.0, q, rest, structure);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(6), rates;
+    tdsim::Loads loads(f, c);
+    std::vector<double> scratch;
+    mooring.add_loads(c, Eigen::VectorXd(), held, loads, rates, scratch);
+    const Eigen::VectorXd exact = mooring.force_at(q);
+    // Forces within 1e-6 of the pretension, moments within 1e-6 of it times the 100 m lever arms.
+    const double pretension = std::abs(exact[2]);
+    EXPECT_LT((f - exact).head<3>().norm(), 1e-6 * pretension) << move;
+    EXPECT_LT((f - exact).tail<3>().norm(), 1e-6 * pretension * 100.0) << move;
+  }
 }

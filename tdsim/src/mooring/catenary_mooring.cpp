@@ -16,6 +16,9 @@ namespace {
 /// No line stays linear-elastic past this strain (fibre ropes break near it; chain and wire far
 /// below): a line that would have to stretch more cannot reach.
 constexpr double kStrainLimit = 0.2;
+/// The largest move of a fairlead (relative to the line's length) since the last accepted step
+/// for which a stage takes the line's first-order prediction instead of a solve.
+constexpr double kPredictedMove = 1e-3;
 
 }  // namespace
 
@@ -220,15 +223,35 @@ void CatenaryMooring::add_loads(const Context& c, Eigen::Ref<const Eigen::Vector
     return;
   }
   // Without connect points every line stands alone: solved and applied in turn, nothing allocated.
+  // An anchored line's fairlead that moved little since the last accepted step (an integrator's
+  // stage) takes the first-order prediction from that step's analytic stiffness: its error is
+  // second order in the move (below 0.1 N on OC3's centimetres), and every accepted step is solved
+  // exactly (update). Larger moves, slack lines and other layouts are solved.
   const auto& platform = c.platform();
   const bool warm = held && held->lines.size() == lines_.size();
   const auto position = [&](int point) -> Eigen::Vector3d {
     const auto& p = system_.points[static_cast<std::size_t>(point)];
-    if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+    if (p.kind == MooringPoint::Kind::Vessel)
+      return platform.reference + platform.translation + platform.arm(p.position);
     return p.position;
   };
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const auto& line = lines_[k];
+    const auto& from = system_.points[static_cast<std::size_t>(line.from)];
+    const auto& to = system_.points[static_cast<std::size_t>(line.to)];
+    if (warm && from.kind == MooringPoint::Kind::Fixed && to.kind == MooringPoint::Kind::Vessel &&
+        !held->lines[k].slack && held->lines[k].horizontal > 0.0) {
+      const auto& last = held->lines[k];
+      const Eigen::Vector3d d = position(line.to) - from.position;
+      const double l = std::hypot(d.x(), d.y());
+      const Eigen::Vector2d move = Eigen::Vector2d(l, d.z()) - last.span;
+      if (move.norm() <= kPredictedMove * line.catenary.length && l > 0.0) {
+        const Eigen::Vector2d hv = Eigen::Vector2d(last.horizontal, last.vertical) + last.stiffness * move;
+        const Eigen::Vector3d force(-hv[0] * d.x() / l, -hv[0] * d.y() / l, -hv[1]);
+        loads.add_platform_wrench(force, platform.arm(to.position).cross(force));
+        continue;
+      }
+    }
     Ends ends;
     try {
       ends = solve_line(k, position(line.from), position(line.to), warm ? &held->lines[k] : nullptr, true);
