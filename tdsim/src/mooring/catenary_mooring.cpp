@@ -23,7 +23,7 @@ constexpr double kPredictedMove = 1e-3;
 }  // namespace
 
 CatenaryMooring::CatenaryMooring(const Structure& structure, const MooringSystem& system, const meshes::Water& water)
-    : structure_(structure), system_(system), depth_(water.depth) {
+    : structure_(structure), system_(system) {
   if (!std::isfinite(water.depth)) {
     throw meshes::InputError(
         fmt::format("{}: a catenary mooring needs a seabed: give the water a finite depth", system.source));
@@ -92,6 +92,14 @@ CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Ve
   return out;
 }
 
+Eigen::Vector3d CatenaryMooring::point_position(int point, const PlatformMotion& platform,
+                                                const std::vector<Eigen::Vector3d>* connects) const {
+  const auto& p = system_.points[static_cast<std::size_t>(point)];
+  if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+  if (p.kind == MooringPoint::Kind::Connect && connects) return (*connects)[std::size_t(connect_index_[point])];
+  return p.position;
+}
+
 std::string CatenaryMooring::offset_text(const Context& c) const {
   const auto& p = c.platform();
   std::string text = fmt::format("t = {:.4g} s, platform offset ({:.3g}, {:.3g}, {:.3g}) m", c.t, p.translation.x(),
@@ -110,15 +118,9 @@ CatenaryMooring::Solved CatenaryMooring::solve(const Context& c, const Solved* g
   std::vector<std::size_t> connect_point;
   for (std::size_t i = 0; i < system_.points.size(); ++i) {
     const auto& p = system_.points[i];
-    if (p.kind == MooringPoint::Kind::Vessel) {
-      position[i] = platform.reference + platform.translation + platform.arm(p.position);
-    } else if (p.kind == MooringPoint::Kind::Connect) {
-      const auto j = static_cast<std::size_t>(connect_index_[i]);
-      position[i] = guess && guess->connects.size() == n_connect ? guess->connects[j] : p.position;
-      connect_point.push_back(i);
-    } else {
-      position[i] = p.position;
-    }
+    const bool warm_connects = guess && guess->connects.size() == n_connect;
+    position[i] = point_position(static_cast<int>(i), platform, warm_connects ? &guess->connects : nullptr);
+    if (p.kind == MooringPoint::Kind::Connect) connect_point.push_back(i);
   }
   Solved out;
   out.lines.resize(lines_.size());
@@ -229,12 +231,7 @@ void CatenaryMooring::add_loads(const Context& c, Eigen::Ref<const Eigen::Vector
   // exactly (update). Larger moves, slack lines and other layouts are solved.
   const auto& platform = c.platform();
   const bool warm = held && held->lines.size() == lines_.size();
-  const auto position = [&](int point) -> Eigen::Vector3d {
-    const auto& p = system_.points[static_cast<std::size_t>(point)];
-    if (p.kind == MooringPoint::Kind::Vessel)
-      return platform.reference + platform.translation + platform.arm(p.position);
-    return p.position;
-  };
+  const auto position = [&](int point) { return point_position(point, platform, nullptr); };
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const auto& line = lines_[k];
     const auto& from = system_.points[static_cast<std::size_t>(line.from)];
@@ -305,13 +302,7 @@ std::vector<std::vector<Eigen::Vector3d>> CatenaryMooring::shapes(const Context&
 
 std::vector<CatenaryLineReport> CatenaryMooring::reports(const Context& c, const Solved& solved, int nodes) const {
   const auto& platform = c.platform();
-  const auto position = [&](int point) -> Eigen::Vector3d {
-    const auto& p = system_.points[static_cast<std::size_t>(point)];
-    if (p.kind == MooringPoint::Kind::Vessel)
-      return platform.reference + platform.translation + platform.arm(p.position);
-    if (p.kind == MooringPoint::Kind::Connect) return solved.connects[static_cast<std::size_t>(connect_index_[point])];
-    return p.position;
-  };
+  const auto position = [&](int point) { return point_position(point, platform, &solved.connects); };
   std::vector<CatenaryLineReport> out;
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     const auto& line = lines_[k];

@@ -75,6 +75,10 @@ class CatenaryMooring final : public Component {
   /// loads on the platform added to `loads` when given.
   Solved solve(const Context& c, const Solved* guess, Loads* loads) const;
   std::string offset_text(const Context& c) const;
+  /// Where `point` is: a vessel point moved with the platform, a connect point at `connects` (its
+  /// first guess when null), a fixed point where it is given.
+  Eigen::Vector3d point_position(int point, const PlatformMotion& platform,
+                                 const std::vector<Eigen::Vector3d>* connects) const;
   /// The reports of the lines as `solved` at c, with `nodes` + 1 points on each (0: its segments).
   std::vector<CatenaryLineReport> reports(const Context& c, const Solved& solved, int nodes) const;
 
@@ -83,7 +87,6 @@ class CatenaryMooring final : public Component {
   std::vector<Line> lines_;
   std::vector<int> connect_index_;               ///< per point: its index among the connect points, or −1
   std::vector<Eigen::Vector3d> connect_weight_;  ///< per connect point: buoyancy less weight, N
-  double depth_;
 };
 
 }  // namespace tdsim
