@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Converts an OpenFAST rotor (AeroDyn v15 + ElastoDyn decks) into the project's rotor YAML
+(tdsim/aero/rotor.hpp). Plain python3. Lengths in m, angles in deg, Re as a number.
+
+Usage: scripts/convert_aerodyn.py AERODYN.dat ELASTODYN.dat BLADE.dat AIRFOIL_DIR > turbine.yaml
+The AeroDyn file gives the airfoil order (AFNames, looked up by file name in AIRFOIL_DIR), the air
+density and viscosity; ElastoDyn the rotor geometry; BLADE the AeroDyn v15 blade file.
+"""
+import math
+import os
+import sys
+
+# AeroDyn's values for "default" AirDens and KinVisc (AeroDyn v15 input documentation).
+DEFAULT_AIR_DENSITY = 1.225
+DEFAULT_KINEMATIC_VISCOSITY = 1.464e-5
+
+
+def meaningful_lines(path):
+    with open(path) as f:
+        for line in f:
+            words = line.split("!")[0].split()
+            if words:
+                yield words
+
+
+def key_values(path):
+    """The first token of every "value Key ..." line, keyed by Key."""
+    values = {}
+    for words in meaningful_lines(path):
+        if len(words) >= 2:
+            values.setdefault(words[1], words[0])
+    return values
+
+
+def number_or_default(text, default):
+    return default if text.strip('"').lower() == "default" else float(text)
+
+
+def airfoil_names(aerodyn_path):
+    with open(aerodyn_path) as f:
+        lines = f.readlines()
+    for i, line in enumerate(lines):
+        words = line.split()
+        if len(words) >= 2 and words[1] == "NumAFfiles":
+            count = int(words[0])
+            return [os.path.basename(lines[i + 1 + k].split()[0].strip('"')) for k in range(count)]
+    raise SystemExit(f"{aerodyn_path}: no NumAFfiles")
+
+
+def is_number(token):
+    try:
+        float(token)
+        return True
+    except ValueError:
+        return False
+
+
+def read_blade(path):
+    rows = list(meaningful_lines(path))
+    for i, words in enumerate(rows):
+        if len(words) >= 2 and words[1] == "NumBlNds":
+            count = int(words[0])
+            return [[float(v) for v in r[:7]] for r in rows[i + 3 : i + 3 + count]]
+    raise SystemExit(f"{path}: no NumBlNds")
+
+
+def read_airfoil(path):
+    rows = list(meaningful_lines(path))
+    tables = []
+    i = 0
+    while i < len(rows):
+        words = rows[i]
+        if len(words) >= 2 and words[1] == "Re":
+            tables.append({"reynolds": float(words[0]) * 1e6, "user_property": 0.0, "polar": []})
+        elif len(words) >= 2 and words[1] == "UserProp":
+            tables[-1]["user_property"] = float(words[0])
+        elif len(words) >= 2 and words[1] == "NumAlf":
+            count = int(words[0])
+            tables[-1]["polar"] = [[float(v) for v in r[:4]] for r in rows[i + 1 : i + 1 + count]]
+            i += count
+        i += 1
+    return tables
+
+
+def fmt(x):
+    return repr(float(x)) if x != int(x) or abs(x) >= 1e15 else f"{x:.1f}"
+
+
+def main(argv):
+    if len(argv) != 5:
+        raise SystemExit(__doc__)
+    aerodyn, elastodyn, blade, airfoil_dir = argv[1:]
+    ad = key_values(aerodyn)
+    ed = key_values(elastodyn)
+    names = airfoil_names(aerodyn)
+    tip_radius = float(ed["TipRad"])
+    hub_radius = float(ed["HubRad"])
+    tilt = float(ed["ShftTilt"])
+    overhang = float(ed["OverHang"])
+    # Rotor apex above the still water level: tower top, shaft above it, overhang along the tilted shaft.
+    hub_height = float(ed["TowerHt"]) + float(ed["Twr2Shft"]) + overhang * math.sin(math.radians(tilt))
+    out = sys.stdout
+    out.write(
+        "# NREL 5 MW reference turbine: rotor aerodynamics (tdsim/aero/rotor.hpp). SI units, angles in deg.\n"
+        "# Converted by scripts/convert_aerodyn.py from the public OpenFAST r-test decks\n"
+        "# (5MW_Baseline AeroDyn v15 blade and airfoil files, OC3 Hywind AeroDyn and ElastoDyn files) of\n"
+        "# J. Jonkman, S. Butterfield, W. Musial, G. Scott (2009), Definition of a 5-MW Reference Wind\n"
+        "# Turbine for Offshore System Development, NREL/TP-500-38060.\n"
+        "# Airfoils: DU and NACA64 polars from DOWEC (corrected for rotational stall delay and by Viterna\n"
+        "# by J. Jonkman with AirfoilPrep); cylinders with Cd 0.5 / 0.35.\n"
+        "rotor:\n"
+    )
+    out.write(f"  blades: {int(ed['NumBl'])}\n")
+    out.write(f"  hub_radius: {fmt(hub_radius)}   # m\n")
+    out.write(f"  tip_radius: {fmt(tip_radius)}   # m\n")
+    out.write(f"  precone_deg: {fmt(float(ed['PreCone(1)']))}\n")
+    out.write(f"  shaft_tilt_deg: {fmt(tilt)}\n")
+    out.write(f"  overhang: {fmt(overhang)}   # m\n")
+    out.write(f"  hub_height: {round(hub_height, 4)}   # m, TowerHt + Twr2Shft + OverHang sin(ShftTilt) (ElastoDyn)\n")
+    out.write(f"  air_density: {number_or_default(ad['AirDens'], DEFAULT_AIR_DENSITY)}   # kg/m^3\n")
+    out.write(f"  kinematic_viscosity: {number_or_default(ad['KinVisc'], DEFAULT_KINEMATIC_VISCOSITY)}   # m^2/s\n")
+    out.write("  # span from the blade root (m), chord (m), twist (deg, towards feather), airfoil\n")
+    out.write("  nodes:\n")
+    for span, _crv, _swp, _crv_ang, twist, chord, af in read_blade(blade):
+        name = os.path.splitext(names[int(af) - 1])[0]
+        out.write(f"    - {{span: {fmt(span)}, chord: {fmt(chord)}, twist_deg: {fmt(twist)}, airfoil: {name}}}\n")
+    out.write("  airfoils:\n")
+    for file_name in names:
+        out.write(f"    - name: {os.path.splitext(file_name)[0]}\n")
+        out.write("      tables:\n")
+        for table in read_airfoil(os.path.join(airfoil_dir, file_name)):
+            out.write(f"        - reynolds: {fmt(table['reynolds'])}\n")
+            if table["user_property"] != 0.0:
+                out.write(f"          user_property: {fmt(table['user_property'])}\n")
+            out.write("          # alpha (deg), cl, cd, cm\n")
+            out.write("          polar:\n")
+            for row in table["polar"]:
+                out.write("            - [" + ", ".join(fmt(v) for v in row) + "]\n")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,139 @@
+// Blade-element momentum theory for a rotor (tdsim/aero/rotor.hpp), solved per element on the
+// inflow angle φ with one residual whose root is always bracketed (Ning 2014, "A simple solution
+// method for the blade element momentum equations with guaranteed convergence", Wind Energy 17,
+// 1327–1345), with Prandtl tip and hub losses, Buhl's high-induction correction and, as an option,
+// the Pitt–Peters skewed-wake correction of AeroDyn. Equations and choices: src/aero/README.md.
+// SI units: m, s, rad, N/m for the loads per blade length, N and N m for the rotor sums.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <numbers>
+#include <span>
+#include <vector>
+
+#include "tdsim/aero/rotor.hpp"
+
+namespace tdsim::aero {
+
+struct BemOptions {
+  bool tip_loss = true;
+  bool hub_loss = true;
+  bool tangential_induction = true;
+  /// Drag in the induction equations (CCBlade does; AeroDyn's AIDrag/TIDrag, False in the OC3 deck).
+  bool drag_in_induction = false;
+  /// a → a (1 + K (r/R) tan(χ/2) cos ψ), χ = (1 + 0.6 a) χ0 (AeroDyn's Skew_Mod 1, SkewRedistr_Mod 1).
+  bool skewed_wake = false;
+  double skew_factor = 15.0 * std::numbers::pi / 32.0;  ///< K
+  double tolerance = 1e-10;                             ///< |residual| (-) or bracket width (rad)
+};
+
+/// One element's inflow, in the element frame: x normal to the (coned) rotor plane, downwind; y the
+/// direction the element moves in when the rotor turns; z along the blade, outwards.
+struct ElementInflow {
+  Eigen::Vector3d wind = Eigen::Vector3d::Zero();              ///< undisturbed air velocity at the element (m/s)
+  Eigen::Vector3d element_velocity = Eigen::Vector3d::Zero();  ///< the element's own velocity (m/s)
+  double pitch = 0.0;                                          ///< blade pitch, positive towards feather (rad)
+  double skew_angle = 0.0;        ///< χ0: between the rotor axis and the inflow (rad), for skewed_wake
+  double cos_skew_azimuth = 0.0;  ///< cos ψ, ψ from the disc's most downwind position, for skewed_wake
+};
+
+/// The solved element. Forces per blade length: normal along x, tangential along y (driving).
+struct ElementSolution {
+  double axial_induction = 0.0;       ///< a (after the skew correction when it is on)
+  double tangential_induction = 0.0;  ///< a'
+  double inflow_angle = 0.0;          ///< φ (rad), from the rotor plane
+  double angle_of_attack = 0.0;       ///< α = φ − twist − pitch (rad)
+  double cl = 0.0;
+  double cd = 0.0;
+  double cm = 0.0;
+  double relative_speed = 0.0;    ///< W (m/s)
+  double normal_force = 0.0;      ///< N/m
+  double tangential_force = 0.0;  ///< N/m
+  int residual_evaluations = 0;
+};
+
+/// What a solve remembers for the next one: φ, the residual's slope there, the polar interval.
+struct WarmStart {
+  double inflow_angle = 0.0;
+  double slope = 0.0;
+  std::size_t polar_hint = 0;
+  bool valid = false;
+};
+
+/// The residual's terms at one inflow angle (Ning 2014, eqs. 13–26).
+struct ResidualTerms {
+  double residual = 0.0;
+  double axial_induction = 0.0;
+  double tangential_induction = 0.0;
+  double loss_factor = 1.0;  ///< F = F_tip F_hub
+  PolarCoefficients coefficients;
+};
+
+/// A uniform inflow on the rigid rotor turning at a constant speed.
+struct OperatingPoint {
+  /// Air velocity in the rotor frame: x along the shaft, downwind; z up in the plane of the shaft
+  /// and the vertical (tilt and yaw misalignment are its directions), m/s.
+  Eigen::Vector3d wind = Eigen::Vector3d::Zero();
+  double rotor_speed = 0.0;  ///< rad/s, about +x
+  double pitch = 0.0;        ///< rad, all blades
+  double azimuth = 0.0;      ///< rad, blade 1 from z, turning with the rotor
+};
+
+struct RotorLoads {
+  double thrust = 0.0;                    ///< N, along the shaft
+  double torque = 0.0;                    ///< N m, about the shaft
+  double power = 0.0;                     ///< W, torque × rotor speed
+  double power_coefficient = 0.0;         ///< power / (½ ρ A |wind|³), A the coned disc
+  double thrust_coefficient = 0.0;        ///< thrust / (½ ρ A |wind|²)
+  std::vector<ElementSolution> elements;  ///< blade-major: blade b, node k at b × nodes + k
+};
+
+class BladeElementMomentum {
+ public:
+  explicit BladeElementMomentum(Rotor rotor, BemOptions options = {});
+
+  const Rotor& rotor() const { return rotor_; }
+  const BemOptions& options() const { return options_; }
+  std::size_t node_count() const { return rotor_.nodes.size(); }
+
+  /// Node k's residual at inflow angle φ for the relative-wind components vx (normal, > 0) and
+  /// vy (tangential, > 0); the polar is read at Re of √(vx² + vy²).
+  ResidualTerms residual(std::size_t node, double phi, double vx, double vy, double pitch,
+                         std::size_t& polar_hint) const;
+
+  /// Solves node k: a Newton step from the warm start's φ and slope then secant steps; any failure
+  /// (no warm start, a step out of (0, π/2], no convergence in a few steps) falls back to Ning's
+  /// bracketed Brent search, which always converges.
+  ElementSolution solve(std::size_t node, const ElementInflow& inflow, WarmStart& warm) const;
+
+  /// All blades' elements, blade-major (element b × nodes + k), warm starts alike.
+  void solve_all(std::span<const ElementInflow> inflows, std::span<WarmStart> warm,
+                 std::span<ElementSolution> solutions) const;
+
+  /// The elements' inflow at an operating point (blade-major), as solve_all takes it.
+  std::vector<ElementInflow> inflows(const OperatingPoint& point) const;
+
+  /// Thrust, torque, power and their coefficients at an operating point. `warm` holds one WarmStart
+  /// per element (resized when it does not fit).
+  RotorLoads evaluate(const OperatingPoint& point, std::vector<WarmStart>& warm) const;
+
+ private:
+  struct Element {
+    double distance = 0.0;  ///< from the rotor apex along the blade (m)
+    double radius = 0.0;    ///< from the shaft axis (m)
+    double solidity = 0.0;  ///< B c / (2π r)
+    double chord = 0.0;
+    double twist = 0.0;
+    const Airfoil* airfoil = nullptr;
+  };
+  ResidualTerms residual(const Element& e, double phi, double lambda_r, double reynolds, double pitch,
+                         std::size_t& polar_hint) const;
+
+  Rotor rotor_;
+  BemOptions options_;
+  std::vector<Element> elements_;
+};
+
+}  // namespace tdsim::aero
