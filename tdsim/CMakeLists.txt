@@ -22,3 +22,7 @@ target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11)
 # Benchmark of the radiation memory (scripts/bench_tdsim_radiation.sh); not built by default.
 add_executable(bench_tdsim_radiation EXCLUDE_FROM_ALL bench/bench_radiation.cpp)
 target_link_libraries(bench_tdsim_radiation PRIVATE tdsim project_options)
+
+# Benchmark of the BEM rotor (scripts/bench_tdsim_bem.sh); not built by default.
+add_executable(bench_tdsim_bem EXCLUDE_FROM_ALL bench/bench_bem.cpp)
+target_link_libraries(bench_tdsim_bem PRIVATE tdsim project_options fmt::fmt)

@@ -16,6 +16,8 @@ constexpr double bracket_margin = 1e-6;
 /// Prandtl's factor for a distance `gap` (m) from the tip or hub edge at `distance` from the apex.
 double prandtl(int blades, double gap, double distance, double sin_phi) {
   const double f = 0.5 * blades * gap / (distance * std::abs(sin_phi));
+  // exp(−37) < 1e-16: F is 1 to rounding, and most elements are that far from the hub.
+  if (f > 37.0) return 1.0;
   return 2.0 / pi * std::acos(std::exp(-f));
 }
 
@@ -122,8 +124,9 @@ ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, doubl
   if (options_.hub_loss) loss *= prandtl(rotor_.blade_count, e.distance - rotor_.hub_radius, rotor_.hub_radius, s);
   t.loss_factor = loss;
 
-  const double k = e.solidity * cn / (4.0 * loss * s * s);
-  const double kp = options_.tangential_induction ? e.solidity * ct / (4.0 * loss * s * c) : 0.0;
+  const double scale = e.solidity / (4.0 * loss * s);
+  const double k = scale * cn / s;
+  const double kp = options_.tangential_induction ? scale * ct / c : 0.0;
   if (phi > 0.0) {
     if (k <= 2.0 / 3.0) {
       t.axial_induction = k / (1.0 + k);  // momentum region, a ≤ 0.4
@@ -248,8 +251,10 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
   const double wx = vx * (1.0 - a);
   const double wy = vy * (1.0 + ap);
   const double w2 = wx * wx + wy * wy;
-  const double s = std::sin(phi);
-  const double c = std::cos(phi);
+  // sin φ and cos φ from the velocity triangle, which the converged φ satisfies (Ning 2014, eq. 9).
+  const double w = std::sqrt(w2);
+  const double s = w > 0.0 ? wx / w : 0.0;
+  const double c = w > 0.0 ? wy / w : 1.0;
   out.axial_induction = a;
   out.tangential_induction = ap;
   out.inflow_angle = phi;
@@ -257,7 +262,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
   out.cl = coefficients.cl;
   out.cd = coefficients.cd;
   out.cm = coefficients.cm;
-  out.relative_speed = std::sqrt(w2);
+  out.relative_speed = w;
   out.normal_force = q_chord * w2 * (coefficients.cl * c + coefficients.cd * s);
   out.tangential_force = q_chord * w2 * (coefficients.cl * s - coefficients.cd * c);
   return out;

@@ -26,7 +26,9 @@ struct BemOptions {
   /// a → a (1 + K (r/R) tan(χ/2) cos ψ), χ = (1 + 0.6 a) χ0 (AeroDyn's Skew_Mod 1, SkewRedistr_Mod 1).
   bool skewed_wake = false;
   double skew_factor = 15.0 * std::numbers::pi / 32.0;  ///< K
-  double tolerance = 1e-10;                             ///< |residual| (-) or bracket width (rad)
+  /// Warm steps stop at |residual| ≤ tolerance (φ then within ~tolerance rad, the loads within
+  /// ~10 tolerance relative); the bracketed search narrows φ to 1e-3 tolerance.
+  double tolerance = 1e-8;
 };
 
 /// One element's inflow, in the element frame: x normal to the (coned) rotor plane, downwind; y the
