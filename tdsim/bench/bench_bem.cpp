@@ -2,7 +2,8 @@
 // blade file's 19 nodes), warm-started from the previous time step, as tdsim will call it: the rotor
 // turning at 12.1 rpm in 11.4 m/s with a power-law shear (exponent 0.14) and the 5° shaft tilt, so
 // every element's inflow changes from one step (0.01 s) to the next.
-// Usage: bench_tdsim_bem <examples/nrel5mw/turbine.yaml>. Times are wall time on one core.
+// Usage: bench_tdsim_bem <examples/nrel5mw/turbine.yaml>. Times per evaluation: the thread's CPU time
+// (what the evaluation costs) and the wall time (what it took on a possibly shared core).
 #include <fmt/format.h>
 
 #include <chrono>

@@ -1,10 +1,14 @@
 // BEM on the inflow angle (Ning 2014): the residual, its warm-started solve and the rotor sums.
 #include "tdsim/aero/bem.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
+
+#include "meshes/error.hpp"
 
 namespace tdsim::aero {
 namespace {
@@ -90,6 +94,10 @@ BladeElementMomentum::BladeElementMomentum(Rotor rotor, BemOptions options)
     : rotor_(std::move(rotor)), options_(options) {
   const double cone = std::cos(rotor_.precone);
   for (const BladeNode& node : rotor_.nodes) {
+    if (node.airfoil >= rotor_.airfoils.size()) {
+      throw meshes::InputError(fmt::format("the blade node at span {} m uses airfoil {}, but the rotor has {}",
+                                           node.span, node.airfoil, rotor_.airfoils.size()));
+    }
     const double distance = rotor_.hub_radius + node.span;
     const double radius = distance * cone;
     elements_.push_back({.distance = distance,
@@ -97,7 +105,7 @@ BladeElementMomentum::BladeElementMomentum(Rotor rotor, BemOptions options)
                          .solidity = rotor_.blade_count * node.chord / (2.0 * pi * radius),
                          .chord = node.chord,
                          .twist = node.twist,
-                         .airfoil = &rotor_.airfoils.at(node.airfoil)});
+                         .airfoil = node.airfoil});
   }
 }
 
@@ -113,7 +121,7 @@ ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, doubl
   ResidualTerms t;
   const double s = std::sin(phi);
   const double c = std::cos(phi);
-  t.coefficients = e.airfoil->at(phi - e.twist - pitch, reynolds, polar_hint);
+  t.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - pitch, reynolds, polar_hint);
   const double cl = t.coefficients.cl;
   const double cd = options_.drag_in_induction ? t.coefficients.cd : 0.0;
   const double cn = cl * c + cd * s;
@@ -174,7 +182,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     // Outside the turbine's working quadrant (reversed or tangential-less flow: a parked or
     // backwards-turning rotor): the airfoil alone, without induction.
     phi = std::atan2(vx, vy);
-    terms.coefficients = e.airfoil->at(phi - e.twist - inflow.pitch, reynolds, hint);
+    terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
     solved = true;
   } else if (warm.valid && warm.inflow_angle > 0.0 && warm.inflow_angle <= 0.5 * pi) {
     // Newton from the last φ with the last slope, then secant: one or two residuals at a time step.
@@ -232,7 +240,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
       // Not reached for vx, vy > 0 (Ning 2014, section 2.4, proves a bracket exists): no induction.
       phi = std::atan2(vx, vy);
       terms = ResidualTerms{};
-      terms.coefficients = e.airfoil->at(phi - e.twist - inflow.pitch, reynolds, hint);
+      terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
     }
   }
   warm.inflow_angle = phi;
@@ -246,7 +254,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     const double chi = (1.0 + 0.6 * a) * inflow.skew_angle;
     a *= 1.0 + options_.skew_factor * e.distance / rotor_.tip_radius * std::tan(0.5 * chi) * inflow.cos_skew_azimuth;
     phi = std::atan2(vx * (1.0 - a), vy * (1.0 + ap));
-    coefficients = e.airfoil->at(phi - e.twist - inflow.pitch, reynolds, hint);
+    coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
   }
   const double wx = vx * (1.0 - a);
   const double wy = vy * (1.0 + ap);

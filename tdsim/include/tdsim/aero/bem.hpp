@@ -94,6 +94,7 @@ struct RotorLoads {
 
 class BladeElementMomentum {
  public:
+  /// A node whose airfoil index is not in rotor.airfoils is a meshes::InputError.
   explicit BladeElementMomentum(Rotor rotor, BemOptions options = {});
 
   const Rotor& rotor() const { return rotor_; }
@@ -128,7 +129,7 @@ class BladeElementMomentum {
     double solidity = 0.0;  ///< B c / (2π r)
     double chord = 0.0;
     double twist = 0.0;
-    const Airfoil* airfoil = nullptr;
+    std::size_t airfoil = 0;  ///< index into rotor_.airfoils (an index survives copies)
   };
   ResidualTerms residual(const Element& e, double phi, double lambda_r, double reynolds, double pitch,
                          std::size_t& polar_hint) const;
