@@ -7,4 +7,7 @@ cd "$(dirname "$0")/.."
 [ -d build ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j2 --target bench_tdsim_bem >/dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
-OMP_NUM_THREADS=1 taskset -c 0 build/bin/bench_tdsim_bem examples/nrel5mw/turbine.yaml
+# The default tolerance, then a looser one (φ to ~1e-7 rad) for comparison.
+for tolerance in 1e-8 1e-7; do
+  OMP_NUM_THREADS=1 taskset -c 0 build/bin/bench_tdsim_bem examples/nrel5mw/turbine.yaml "$tolerance"
+done

@@ -2,7 +2,7 @@
 // blade file's 19 nodes), warm-started from the previous time step, as tdsim will call it: the rotor
 // turning at 12.1 rpm in 11.4 m/s with a power-law shear (exponent 0.14) and the 5° shaft tilt, so
 // every element's inflow changes from one step (0.01 s) to the next.
-// Usage: bench_tdsim_bem <examples/nrel5mw/turbine.yaml>. Times per evaluation: the thread's CPU time
+// Usage: bench_tdsim_bem <examples/nrel5mw/turbine.yaml> [tolerance]. Times per evaluation: the thread's CPU time
 // (what the evaluation costs) and the wall time (what it took on a possibly shared core).
 #include <fmt/format.h>
 
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <ctime>
 #include <numbers>
+#include <string>
 
 #include "tdsim/aero/bem.hpp"
 
@@ -50,11 +51,13 @@ std::vector<std::vector<ElementInflow>> time_steps(const BladeElementMomentum& b
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fmt::print(stderr, "usage: bench_tdsim_bem <turbine.yaml>\n");
+  if (argc != 2 && argc != 3) {
+    fmt::print(stderr, "usage: bench_tdsim_bem <turbine.yaml> [tolerance]\n");
     return 2;
   }
-  const BladeElementMomentum bem(read_rotor_file(argv[1]));
+  BemOptions options;
+  if (argc == 3) options.tolerance = std::stod(argv[2]);
+  const BladeElementMomentum bem(read_rotor_file(argv[1]), options);
   const int steps = 1000;
   const auto inflows = time_steps(bem, steps, 0.01);
   const std::size_t elements = inflows.front().size();
@@ -90,7 +93,8 @@ int main(int argc, char** argv) {
   }
   const double cold_cpu = cpu_seconds() - cold_start;
 
-  fmt::print("rotor: {} blades x {} nodes = {} elements\n", bem.rotor().blade_count, bem.node_count(), elements);
+  fmt::print("rotor: {} blades x {} nodes = {} elements, tolerance {:g}\n", bem.rotor().blade_count, bem.node_count(),
+             elements, options.tolerance);
   fmt::print(
       "warm-started evaluation (time step 0.01 s): {:.2f} us CPU ({:.2f} us wall), {:.2f} residuals per element\n",
       1e6 * cpu / calls, 1e6 * seconds / calls,
