@@ -95,6 +95,20 @@ TEST(Bem, ResidualClosedForm) {
   EXPECT_NEAR(t.axial_induction, k / (1.0 + k), 1e-14);
   EXPECT_NEAR(t.tangential_induction, kp / (1.0 - kp), 1e-14);
   EXPECT_NEAR(t.residual, s / (1.0 - k / (1.0 + k)) - c / (vy / vx) * (1.0 - kp), 1e-14);
+
+  // At φ = 0.1 the element is in Buhl's region (k > 2/3): a = (g1 − √g2)/g3 (Ning 2014, eq. 25),
+  // and the tip factor's exponent (15) takes the series branch of acos.
+  const double phi2 = 0.1, s2 = std::sin(phi2), c2 = std::cos(phi2);
+  const ResidualTerms high = bem.residual(1, phi2, vx, vy, 0.0, hint);
+  const double F2 = 2.0 / pi * std::acos(std::exp(-1.5 * (63.0 - r) / (r * s2)));
+  const double k2 = sigma * 0.8 * c2 / (4.0 * F2 * s2 * s2);
+  ASSERT_GT(k2, 2.0 / 3.0);
+  const double g1 = 2.0 * F2 * k2 - (10.0 / 9.0 - F2);
+  const double g2 = 2.0 * F2 * k2 - F2 * (4.0 / 3.0 - F2);
+  const double g3 = 2.0 * F2 * k2 - (25.0 / 9.0 - 2.0 * F2);
+  EXPECT_NEAR(high.loss_factor, F2, 1e-15);
+  EXPECT_NEAR(high.axial_induction, (g1 - std::sqrt(g2)) / g3, 1e-13);
+  EXPECT_GT(high.axial_induction, 0.4);
 }
 
 // At the solution, without losses and with drag in the induction, the blade-element loads equal the

@@ -22,7 +22,10 @@ double prandtl(int blades, double gap, double distance, double sin_phi) {
   const double f = 0.5 * blades * gap / (distance * std::abs(sin_phi));
   // exp(−37) < 1e-16: F is 1 to rounding, and most elements are that far from the hub.
   if (f > 37.0) return 1.0;
-  return 2.0 / pi * std::acos(std::exp(-f));
+  const double x = std::exp(-f);
+  // acos x = π/2 − asin x; for x < e⁻⁸ asin's series to x⁵ is exact to rounding (next term 5x⁷/112).
+  if (f > 8.0) return 1.0 - 2.0 / pi * x * (1.0 + x * x * (1.0 / 6.0 + 0.075 * x * x));
+  return 2.0 / pi * std::acos(x);
 }
 
 /// Brent's method (zeroin) on [a, b] with f(a) f(b) ≤ 0; `f` returns ResidualTerms. Returns the
