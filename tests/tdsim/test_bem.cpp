@@ -75,7 +75,7 @@ TEST(Bem, PolarInterpolationInReynolds) {
   EXPECT_NEAR(a.at(0.0, 1e3, hint).cl, 0.5, 1e-14);
 }
 
-// Ning 2014, eqs. 13–22 written out for one element at a given φ: σ' = Bc/(2πr), F = F_tip F_hub,
+// Ning 2014 written out for one element at a given φ: σ' = Bc/(2πr), F = F_tip F_hub,
 // k = σ' c_n / (4 F sin²φ), k' = σ' c_t / (4 F sin φ cos φ), a = k/(1+k), residual
 // sin φ/(1 − a) − cos φ (1 − k')/λ_r.
 TEST(Bem, ResidualClosedForm) {
@@ -96,7 +96,7 @@ TEST(Bem, ResidualClosedForm) {
   EXPECT_NEAR(t.tangential_induction, kp / (1.0 - kp), 1e-14);
   EXPECT_NEAR(t.residual, s / (1.0 - k / (1.0 + k)) - c / (vy / vx) * (1.0 - kp), 1e-14);
 
-  // At φ = 0.1 the element is in Buhl's region (k > 2/3): a = (g1 − √g2)/g3 (Ning 2014, eq. 25),
+  // At φ = 0.1 the element is in Buhl's region (k > 2/3): a = (g1 − √g2)/g3 (Ning 2014),
   // and the tip factor's exponent (15) takes the series branch of acos.
   const double phi2 = 0.1, s2 = std::sin(phi2), c2 = std::cos(phi2);
   const ResidualTerms high = bem.residual(1, phi2, vx, vy, 0.0, hint);
@@ -112,7 +112,7 @@ TEST(Bem, ResidualClosedForm) {
 }
 
 // At the solution, without losses and with drag in the induction, the blade-element loads equal the
-// momentum balance of the annulus (Ning 2014, eqs. 5–8): B N' = 4π r ρ V_x² a (1 − a) and
+// momentum balance of the annulus (Ning 2014): B N' = 4π r ρ V_x² a (1 − a) and
 // B T' = 4π r ρ V_x (1 − a) V_y a'; and the residual is zero there.
 TEST(Bem, ElementLoadsEqualTheMomentumBalance) {
   const BladeElementMomentum bem(constant_polar_rotor(0.8, 0.02),
@@ -227,9 +227,9 @@ TEST(Bem, PeakPowerCoefficientOfTheNrel5mw) {
   EXPECT_NEAR(best_tsr, 7.55, 0.4);
 }
 
-// Rated point, Jonkman et al. 2009, table 9-1 and figs. 9-2, 9-3: 11.4 m/s, 12.1 rpm, pitch 0;
-// 5 MW electrical at 94.4 % generator efficiency is 5.30 MW mechanical; the rotor thrust there is
-// the curve's peak, ≈ 0.8 MN (fig. 9-3, steady-state FAST/AeroDyn).
+// Rated point of Jonkman et al. 2009, 11.4 m/s, 12.1 rpm, pitch 0: 5 MW electrical at the 94.4 %
+// generator efficiency (ch. 5) is 5.30 MW of rotor power; the steady-state rotor thrust (ch. 9,
+// fig. 9-3) peaks there, between 0.7 and 0.8 MN.
 TEST(Bem, RatedPointOfTheNrel5mw) {
   const BladeElementMomentum bem(nrel5mw());
   std::vector<WarmStart> warm;

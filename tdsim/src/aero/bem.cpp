@@ -142,7 +142,7 @@ ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, doubl
     if (k <= 2.0 / 3.0) {
       t.axial_induction = k / (1.0 + k);  // momentum region, a ≤ 0.4
     } else {
-      // Buhl's empirical thrust curve, written in k (Ning 2014, eq. 25).
+      // Buhl's empirical thrust curve, written in k (Ning 2014).
       const double g1 = 2.0 * loss * k - (10.0 / 9.0 - loss);
       const double g2 = 2.0 * loss * k - loss * (4.0 / 3.0 - loss);
       const double g3 = 2.0 * loss * k - (25.0 / 9.0 - 2.0 * loss);
@@ -240,7 +240,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
       break;
     }
     if (!solved) {
-      // Not reached for vx, vy > 0 (Ning 2014, section 2.4, proves a bracket exists): no induction.
+      // Not reached for vx, vy > 0 (Ning 2014 proves a bracket exists): no induction.
       phi = std::atan2(vx, vy);
       terms = ResidualTerms{};
       terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
@@ -262,7 +262,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
   const double wx = vx * (1.0 - a);
   const double wy = vy * (1.0 + ap);
   const double w2 = wx * wx + wy * wy;
-  // sin φ and cos φ from the velocity triangle, which the converged φ satisfies (Ning 2014, eq. 9).
+  // sin φ and cos φ from the velocity triangle, which the converged φ satisfies (Ning 2014).
   const double w = std::sqrt(w2);
   const double s = w > 0.0 ? wx / w : 0.0;
   const double c = w > 0.0 ? wy / w : 1.0;

@@ -64,7 +64,7 @@ struct WarmStart {
   bool valid = false;
 };
 
-/// The residual's terms at one inflow angle (Ning 2014, eqs. 13–26).
+/// The residual's terms at one inflow angle (Ning 2014).
 struct ResidualTerms {
   double residual = 0.0;
   double axial_induction = 0.0;
