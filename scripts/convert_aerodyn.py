@@ -47,14 +47,6 @@ def airfoil_names(aerodyn_path):
     raise SystemExit(f"{aerodyn_path}: no NumAFfiles")
 
 
-def is_number(token):
-    try:
-        float(token)
-        return True
-    except ValueError:
-        return False
-
-
 def read_blade(path):
     rows = list(meaningful_lines(path))
     for i, words in enumerate(rows):
