@@ -239,7 +239,7 @@ TEST(Bem, RatedPointOfTheNrel5mw) {
   EXPECT_LT(loads.thrust, 830e3);
 }
 
-// A warm start from the last solution gives the cold solution, in two or three residuals per
+// A warm start from the last solution gives the cold solution, in one or two residuals per
 // element for a time step's change of the inflow (here 1 mm/s of wind, 0.001 rpm).
 TEST(Bem, WarmStartMatchesColdSolve) {
   const BladeElementMomentum bem(nrel5mw());
@@ -256,7 +256,7 @@ TEST(Bem, WarmStartMatchesColdSolve) {
     cold_evaluations += cold_loads.elements[i].residual_evaluations;
   }
   EXPECT_NEAR(warm_loads.thrust, cold_loads.thrust, 1e-6 * cold_loads.thrust);
-  EXPECT_LE(warm_evaluations, 3 * static_cast<int>(warm_loads.elements.size()));
+  EXPECT_LE(warm_evaluations, 2 * static_cast<int>(warm_loads.elements.size()));
   EXPECT_LT(warm_evaluations * 3, cold_evaluations);
 }
 

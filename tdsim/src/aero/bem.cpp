@@ -188,8 +188,11 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
     solved = true;
   } else if (warm.valid && warm.inflow_angle > 0.0 && warm.inflow_angle <= 0.5 * pi) {
-    // Newton from the last φ with the last slope, then secant: one or two residuals at a time step.
+    // The last φ moved to the new λ_r along dφ/dλ_r, then Newton with the last slope, then secant:
+    // one or two residuals at a time step.
     double phi0 = warm.inflow_angle;
+    const double predicted = phi0 + warm.angle_per_speed_ratio * (lambda_r - warm.speed_ratio);
+    if (predicted > bracket_margin && predicted <= 0.5 * pi) phi0 = predicted;
     ResidualTerms t0 = f(phi0);
     ++out.residual_evaluations;
     double slope = warm.slope;
@@ -252,6 +255,14 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
 
   double a = terms.axial_induction;
   const double ap = terms.tangential_induction;
+  warm.speed_ratio = lambda_r;
+  warm.angle_per_speed_ratio = 0.0;
+  if (warm.valid && phi > 0.0 && std::isfinite(warm.slope) && warm.slope != 0.0) {
+    // At fixed φ only the last term of f depends on λ_r: ∂f/∂λ_r = cos φ (1 − k')/λ_r², and the
+    // implicit function theorem gives dφ/dλ_r = −(∂f/∂λ_r)/(∂f/∂φ).
+    const double kp = ap / (1.0 + ap);
+    warm.angle_per_speed_ratio = -std::cos(phi) * (1.0 - kp) / (lambda_r * lambda_r * warm.slope);
+  }
   PolarCoefficients coefficients = terms.coefficients;
   if (options_.skewed_wake && inflow.skew_angle != 0.0) {
     const double chi = (1.0 + 0.6 * a) * inflow.skew_angle;

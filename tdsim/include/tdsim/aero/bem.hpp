@@ -56,10 +56,12 @@ struct ElementSolution {
   int residual_evaluations = 0;
 };
 
-/// What a solve remembers for the next one: φ, the residual's slope there, the polar interval.
+/// What a solve remembers for the next one: φ, the residual's slopes there, the polar interval.
 struct WarmStart {
   double inflow_angle = 0.0;
-  double slope = 0.0;
+  double slope = 0.0;                  ///< ∂f/∂φ at the last solution
+  double speed_ratio = 0.0;            ///< λ_r = V_y / V_x of the last solve
+  double angle_per_speed_ratio = 0.0;  ///< dφ/dλ_r at the last solution
   std::size_t polar_hint = 0;
   bool valid = false;
 };
