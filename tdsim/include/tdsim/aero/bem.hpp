@@ -108,9 +108,9 @@ class BladeElementMomentum {
   ResidualTerms residual(std::size_t node, double phi, double vx, double vy, double pitch,
                          std::size_t& polar_hint) const;
 
-  /// Solves node k: a Newton step from the warm start's φ and slope then secant steps; any failure
-  /// (no warm start, a step out of (0, π/2], no convergence in a few steps) falls back to Ning's
-  /// bracketed Brent search, which always converges.
+  /// Solves node k: the warm start's φ moved along dφ/dλ_r to the new λ_r, a Newton step with its
+  /// slope, then secant steps; any failure (no warm start, a step out of (0, π/2], no convergence in
+  /// a few steps) falls back to Ning's bracketed Brent search, which always converges.
   ElementSolution solve(std::size_t node, const ElementInflow& inflow, WarmStart& warm) const;
 
   /// All blades' elements, blade-major (element b × nodes + k), warm starts alike.
