@@ -10,7 +10,8 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/hydro/radiation/state_space.cpp src/hydro/radiation/state_space_fit.cpp src/mooring/catenary.cpp
                   src/mooring/catenary_mooring.cpp src/mooring/lumped_mooring.cpp src/mooring/mooring_file.cpp
                   src/mooring/mooring_system.cpp src/pto/power_take_off.cpp src/wind/bts_file.cpp src/wind/kaimal.cpp
-                  src/wind/wind_field.cpp)
+                  src/wind/wind_field.cpp src/aero/aerodyn_files.cpp src/aero/bem.cpp src/aero/polar.cpp
+                  src/aero/rotor.cpp)
 target_include_directories(tdsim PUBLIC include)
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.
 target_link_libraries(tdsim PUBLIC shapefn wamit_format PRIVATE project_options PkgConfig::FFTW3)
@@ -29,3 +30,6 @@ target_link_libraries(bench_tdsim_mooring PRIVATE tdsim project_options)
 # Benchmark of the Kaimal generator and the full-field lookup (scripts/bench_tdsim_wind.sh).
 add_executable(bench_tdsim_wind EXCLUDE_FROM_ALL bench/bench_wind.cpp)
 target_link_libraries(bench_tdsim_wind PRIVATE tdsim project_options)
+# Benchmark of the BEM rotor (scripts/bench_tdsim_bem.sh); not built by default.
+add_executable(bench_tdsim_bem EXCLUDE_FROM_ALL bench/bench_bem.cpp)
+target_link_libraries(bench_tdsim_bem PRIVATE tdsim project_options fmt::fmt)
