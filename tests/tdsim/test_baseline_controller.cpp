@@ -277,6 +277,23 @@ TEST(BaselineController, FirstCallHoldsTheMeasuredPitch) {
   }
 }
 
+TEST(BaselineController, StepLeavesItsInputStateAlone) {
+  // The state is the caller's: a step from the same state gives the same demands (a rewind).
+  const BaselineController c(BaselineParameters::onshore());
+  BaselineController::State start, after, again;
+  c.step(start, start, 0.0, 120.0, 0.0);
+  const BaselineController::State copy = start;
+  const auto first = c.step(start, after, 0.00125, 126.0, 0.0);
+  EXPECT_EQ(start.filtered_speed, copy.filtered_speed);
+  EXPECT_EQ(start.integral_error, copy.integral_error);
+  EXPECT_EQ(start.last_sample_time, copy.last_sample_time);
+  const auto second = c.step(start, again, 0.00125, 126.0, 0.0);
+  EXPECT_EQ(first.pitch, second.pitch);
+  EXPECT_EQ(first.generator_torque, second.generator_torque);
+  EXPECT_EQ(after.filtered_speed, again.filtered_speed);
+  EXPECT_GT(after.filtered_speed, start.filtered_speed);
+}
+
 TEST(BaselineController, PiLawWithGainSchedule) {
   auto p = BaselineParameters::onshore();
   EXPECT_DOUBLE_EQ(p.gain_correction(0.0), 1.0);
@@ -426,16 +443,18 @@ TEST(BaselineController, RefusesBadParameters) {
   expect_input_error(parse("proportional_gian: 0.01\n"), {"test.yaml", "unknown key 'proportional_gian'"});
   expect_input_error(parse("preset: hywind\n"), {"preset", "onshore or oc3_hywind", "hywind"});
   expect_input_error(parse("region3_torque: maximal\n"), {"region3_torque", "constant_power or constant_torque"});
-  expect_input_error(parse("corner_frequency: -1\n"), {"test.yaml", "'corner_frequency' must be positive"});
-  expect_input_error(parse("sample_time: 0\n"), {"'sample_time' must be positive"});
-  expect_input_error(parse("integral_gain: 0\n"), {"'integral_gain' must be positive"});
-  expect_input_error(parse("max_pitch_rate: -0.1\n"), {"'max_pitch_rate' must be positive"});
-  expect_input_error(parse("min_pitch: 0.5\nmax_pitch: 0.2\n"), {"'max_pitch' must be above min_pitch"});
-  expect_input_error(parse("region2_start_speed: 60\n"), {"'region2_start_speed' must be above cut_in_speed"});
+  expect_input_error(parse("corner_frequency: -1\n"), {"test.yaml:1: corner_frequency: must be positive, got -1"});
+  expect_input_error(parse("sample_time: 0\n"), {"sample_time: must be positive"});
+  expect_input_error(parse("integral_gain: 0\n"), {"integral_gain: must be positive"});
+  expect_input_error(parse("max_pitch_rate: -0.1\n"), {"max_pitch_rate: must be positive"});
+  expect_input_error(parse("min_pitch: 0.5\nmax_pitch: 0.2\n"), {"test.yaml:2: max_pitch: must be above min_pitch"});
+  expect_input_error(parse("region2_start_speed: 60\n"), {"region2_start_speed: must be above cut_in_speed"});
   expect_input_error(parse("max_torque: 40000\n"),
-                     {"'max_torque' must be at least rated_power / rated_generator_speed"});
-  expect_input_error(parse("region2_gain: 3.5\n"), {"'region2_gain' must be at most"});
+                     {"max_torque: must be at least rated_power / rated_generator_speed"});
+  expect_input_error(parse("region2_gain: 3.5\n"), {"region2_gain: must be at most"});
   expect_input_error(parse("sample_time: fast\n"), {"sample_time", "expected a number"});
+  // A preset value that a given key makes inconsistent is named as the preset's.
+  expect_input_error(parse("rated_power: 6.0e6\n"), {"'max_torque' (the preset's value) must be at least"});
   // The constructor applies the same checks to parameters built in code.
   auto p = BaselineParameters::onshore();
   p.max_torque_rate = 0.0;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "meshes/error.hpp"
@@ -59,10 +60,19 @@ double BaselineParameters::steady_torque(double filtered_speed, double pitch_com
   return std::min(torque, max_torque);
 }
 
-void validate(const BaselineParameters& p) {
-  const auto refuse = [](const char* key, const std::string& what) {
-    throw meshes::InputError(fmt::format("baseline controller: '{}' must be {}", key, what));
-  };
+namespace {
+
+/// A parameter that breaks a rule, and what it must be.
+struct Problem {
+  std::string key, what;
+};
+/// Thrown by the checks below: the first problem found.
+struct ProblemFound {
+  Problem problem;
+};
+
+std::optional<Problem> first_problem(const BaselineParameters& p) try {
+  const auto refuse = [](const char* key, const std::string& what) { throw ProblemFound{{key, what}}; };
   const auto positive = [&](const char* key, double value) {
     if (!(value > 0.0)) refuse(key, fmt::format("positive, got {}", value));
   };
@@ -105,6 +115,16 @@ void validate(const BaselineParameters& p) {
     refuse("min_pitch",
            fmt::format("above −gain_schedule_pitch ({} rad), got {}", -p.gain_schedule_pitch, p.min_pitch));
   positive("max_pitch_rate", p.max_pitch_rate);
+  return std::nullopt;
+} catch (const ProblemFound& found) {
+  return found.problem;
+}
+
+}  // namespace
+
+void validate(const BaselineParameters& p) {
+  if (const auto problem = first_problem(p))
+    throw meshes::InputError(fmt::format("baseline controller: '{}' must be {}", problem->key, problem->what));
 }
 
 BaselineParameters parse_baseline_parameters(const meshes::ConfigNode& node) {
@@ -166,10 +186,10 @@ BaselineParameters parse_baseline_parameters(const meshes::ConfigNode& node) {
       node.child("region3_torque").fail(fmt::format("expected constant_power or constant_torque, got '{}'", law));
     }
   }
-  try {
-    validate(p);
-  } catch (const meshes::InputError& e) {
-    node.fail(e.what());
+  if (const auto problem = first_problem(p)) {
+    // At the key's own line when the file gives it, else the preset's value is the culprit.
+    if (node.has(problem->key)) node.child(problem->key).fail("must be " + problem->what);
+    node.fail(fmt::format("'{}' (the preset's value) must be {}", problem->key, problem->what));
   }
   return p;
 }
