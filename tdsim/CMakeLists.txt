@@ -27,6 +27,7 @@ target_link_libraries(bench_tdsim_radiation PRIVATE tdsim project_options)
 # Benchmark of the mooring lines (scripts/bench_tdsim_mooring.sh); not built by default.
 add_executable(bench_tdsim_mooring EXCLUDE_FROM_ALL bench/bench_mooring.cpp)
 target_link_libraries(bench_tdsim_mooring PRIVATE tdsim project_options)
+target_include_directories(bench_tdsim_mooring PRIVATE ${CMAKE_SOURCE_DIR}/tests/tdsim)  # the OC3 lines
 # Benchmark of the Kaimal generator and the full-field lookup (scripts/bench_tdsim_wind.sh).
 add_executable(bench_tdsim_wind EXCLUDE_FROM_ALL bench/bench_wind.cpp)
 target_link_libraries(bench_tdsim_wind PRIVATE tdsim project_options)

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "meshes/substructure.hpp"
+#include "oc3_mooring.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/mooring/lumped_mooring.hpp"
 
@@ -31,40 +32,7 @@ Timing seconds_per_call(F&& call, int repeats) {
   return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / repeats, cpu / repeats};
 }
 
-tdsim::MooringSystem oc3_lines() {
-  tdsim::MooringSystem m;
-  m.source = "bench";
-  tdsim::MooringLineType chain;
-  chain.name = "chain";
-  chain.diameter = 0.09;
-  chain.mass_per_length = 77.7066;
-  chain.ea = 384.243e6;
-  chain.cdn = 1.6;
-  chain.cdt = 0.1;
-  chain.can = 1.0;
-  chain.internal_damping = -0.8;
-  m.types.push_back(chain);
-  for (int k = 0; k < 3; ++k) {
-    const double a = k * 2.0 * std::numbers::pi / 3.0;
-    tdsim::MooringPoint anchor, fairlead;
-    anchor.kind = tdsim::MooringPoint::Kind::Fixed;
-    anchor.name = fmt::format("anchor {}", k + 1);
-    anchor.position = {853.87 * std::cos(a), 853.87 * std::sin(a), -320.0};
-    fairlead.kind = tdsim::MooringPoint::Kind::Vessel;
-    fairlead.name = fmt::format("fairlead {}", k + 1);
-    fairlead.position = {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0};
-    m.points.push_back(anchor);
-    m.points.push_back(fairlead);
-    tdsim::MooringLine line;
-    line.name = fmt::format("line {}", k + 1);
-    line.from = 2 * k;
-    line.to = 2 * k + 1;
-    line.length = 902.2;
-    line.segments = 20;
-    m.lines.push_back(line);
-  }
-  return m;
-}
+tdsim::MooringSystem oc3_lines() { return test::oc3_mooring_lines("bench", 0.0); }
 
 // Floating-point operations of one evaluation, counted from LumpedMooring's loops: per segment the
 // chord, its length and direction, strain, strain rate and axial force; per node the tangent, the

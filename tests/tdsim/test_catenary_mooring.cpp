@@ -10,46 +10,15 @@
 
 #include "../meshes/helpers.hpp"
 #include "meshes/error.hpp"
+#include "oc3_mooring.hpp"
 #include "tdsim/analysis.hpp"
 #include "tdsim/mooring/catenary_mooring.hpp"
 #include "tdsim/system.hpp"
 
 namespace {
 
-// The OC3 lines (the MAP++ deck in ../shared/data/oc3/openfast-inputs): anchors at 853.87 m radius on
-// the 320 m seabed, fairleads at 5.2 m radius 70 m down, 902.2 m of 0.09 m chain, 77.7066 kg/m,
-// EA 384.243e6 N, C_B 0.001, at 0°, 120°, 240°.
-tdsim::MooringSystem oc3_lines() {
-  tdsim::MooringSystem m;
-  m.source = "test";
-  tdsim::MooringLineType chain;
-  chain.name = "chain";
-  chain.diameter = 0.09;
-  chain.mass_per_length = 77.7066;
-  chain.ea = 384.243e6;
-  chain.seabed_friction = 0.001;
-  m.types.push_back(chain);
-  for (int k = 0; k < 3; ++k) {
-    const double a = k * 2.0 * 3.14159265358979 / 3.0;
-    using Kind = tdsim::MooringPoint::Kind;
-    tdsim::MooringPoint anchor, fairlead;
-    anchor.kind = Kind::Fixed;
-    anchor.name = fmt::format("anchor {}", k + 1);
-    anchor.position = {853.87 * std::cos(a), 853.87 * std::sin(a), -320.0};
-    fairlead.kind = Kind::Vessel;
-    fairlead.name = fmt::format("fairlead {}", k + 1);
-    fairlead.position = {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0};
-    m.points.push_back(anchor);
-    m.points.push_back(fairlead);
-    tdsim::MooringLine line;
-    line.name = fmt::format("line {}", k + 1);
-    line.from = 2 * k;
-    line.to = 2 * k + 1;
-    line.length = 902.2;
-    m.lines.push_back(line);
-  }
-  return m;
-}
+// The OC3 lines of oc3_mooring.hpp with the MAP++ deck's seabed friction C_B = 0.001.
+tdsim::MooringSystem oc3_lines() { return test::oc3_mooring_lines("test", 0.001); }
 
 const std::string oc3_catenary =
     "mooring={type: catenary, line_types: {chain: {diameter: 0.09, mass_per_length: 77.7066, ea: 384.243e6, "

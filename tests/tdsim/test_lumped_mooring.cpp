@@ -12,6 +12,7 @@
 
 #include "../meshes/helpers.hpp"
 #include "meshes/error.hpp"
+#include "oc3_mooring.hpp"
 #include "tdsim/analysis.hpp"
 #include "tdsim/mooring/lumped_mooring.hpp"
 #include "tdsim/simulation.hpp"
@@ -21,44 +22,11 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// 3 lines of 902.2 m chain (0.09 m, 77.7066 kg/m, EA 384.243e6 N) from anchors at 853.87 m radius on
-// the 320 m seabed to fairleads at 5.2 m radius, 70 m down, at 0°, 120°, 240°; the MoorDyn deck's
-// hydrodynamics; its solver options but a 4 ms step (the deck's 1 ms would take 4 times as long;
-// the stability bound is 4.5 ms).
+// The OC3 lines of oc3_mooring.hpp (the MoorDyn deck's hydrodynamics, no seabed friction); the
+// deck's solver options but a 4 ms step (its 1 ms would take 4 times as long; the stability bound
+// is 7.2 ms).
 tdsim::MooringSystem oc3_lines() {
-  tdsim::MooringSystem m;
-  m.source = "test";
-  tdsim::MooringLineType chain;
-  chain.name = "chain";
-  chain.diameter = 0.09;
-  chain.mass_per_length = 77.7066;
-  chain.ea = 384.243e6;
-  chain.cdn = 1.6;
-  chain.cdt = 0.1;
-  chain.can = 1.0;
-  chain.cat = 0.0;
-  chain.internal_damping = -0.8;
-  m.types.push_back(chain);
-  for (int k = 0; k < 3; ++k) {
-    const double a = k * 2.0 * pi / 3.0;
-    using Kind = tdsim::MooringPoint::Kind;
-    tdsim::MooringPoint anchor, fairlead;
-    anchor.kind = Kind::Fixed;
-    anchor.name = fmt::format("anchor {}", k + 1);
-    anchor.position = {853.87 * std::cos(a), 853.87 * std::sin(a), -320.0};
-    fairlead.kind = Kind::Vessel;
-    fairlead.name = fmt::format("fairlead {}", k + 1);
-    fairlead.position = {5.2 * std::cos(a), 5.2 * std::sin(a), -70.0};
-    m.points.push_back(anchor);
-    m.points.push_back(fairlead);
-    tdsim::MooringLine line;
-    line.name = fmt::format("line {}", k + 1);
-    line.from = 2 * k;
-    line.to = 2 * k + 1;
-    line.length = 902.2;
-    line.segments = 20;
-    m.lines.push_back(line);
-  }
+  auto m = test::oc3_mooring_lines("test", 0.0);
   m.lumped.dt = 0.004;
   m.lumped.settle_duration = 60.0;
   m.lumped.settle_check = 1.0;
