@@ -32,6 +32,9 @@ struct WaveSpectrumPoint {
 /// that its integral over [ω_min, ω_max] is Hs²/16.
 double jonswap_density(double omega, double hs, double tp, double gamma);
 
+/// The smallest length ≥ n of the form 2^a 3^b 5^c (fast for FFTW): the sea's and the wind's records.
+long fft_size(long n);
+
 class WaveField {
  public:
   /// Builds the amplitudes for a run of `duration` s with a start ramp of `ramp` s (1 − cos shape).

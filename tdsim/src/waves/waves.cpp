@@ -15,6 +15,16 @@
 
 namespace tdsim {
 
+long fft_size(long n) {
+  for (long m = std::max(n, 1L);; ++m) {
+    long r = m;
+    for (long f : {2L, 3L, 5L}) {
+      while (r % f == 0) r /= f;
+    }
+    if (r == 1) return m;
+  }
+}
+
 namespace {
 
 constexpr double pi = std::numbers::pi;
@@ -43,16 +53,6 @@ std::vector<std::pair<double, double>> read_elevation(const std::filesystem::pat
   return samples;
 }
 
-/// The smallest length ≥ n of the form 2^a 3^b 5^c (fast for FFTW).
-long fft_size(long n) {
-  for (long m = std::max(n, 1L);; ++m) {
-    long r = m;
-    for (long f : {2L, 3L, 5L}) {
-      while (r % f == 0) r /= f;
-    }
-    if (r == 1) return m;
-  }
-}
 
 constexpr double megabyte = 1024.0 * 1024.0;
 

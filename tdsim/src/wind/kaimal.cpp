@@ -13,6 +13,7 @@
 #include <random>
 
 #include "meshes/error.hpp"
+#include "tdsim/waves.hpp"
 
 namespace tdsim {
 
@@ -20,16 +21,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// The smallest length ≥ n of the form 2^a 3^b 5^c (fast for FFTW).
-long fft_size(long n) {
-  for (long m = std::max(n, 1L);; ++m) {
-    long r = m;
-    for (long f : {2L, 3L, 5L}) {
-      while (r % f == 0) r /= f;
-    }
-    if (r == 1) return m;
-  }
-}
 
 /// The largest ρ = κ₂/κ₁ for which max over r of e^{−κ₁r} − e^{−κ₂r} (at r = ln ρ/(κ₂ − κ₁), where it is
 /// ρ^{−1/(ρ−1)} (1 − 1/ρ)) stays within `tolerance`. It grows with ρ: bisection.
