@@ -37,6 +37,9 @@ struct PlatformMotion {
   Eigen::Vector3d omega;          ///< angular velocity, rad/s, world axes
   /// The lever arm (world axes) of the point at `rest` about the moved reference point.
   Eigen::Vector3d arm(const Eigen::Vector3d& rest) const { return rotation * (rest - reference); }
+  /// Where the point at `rest` is now (m), and its velocity (m/s).
+  Eigen::Vector3d position(const Eigen::Vector3d& rest) const { return reference + translation + arm(rest); }
+  Eigen::Vector3d velocity_at(const Eigen::Vector3d& rest) const { return velocity + omega.cross(arm(rest)); }
   static PlatformMotion at(const Structure& structure, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
 };
 

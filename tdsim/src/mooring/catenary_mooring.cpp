@@ -95,7 +95,7 @@ CatenaryMooring::Ends CatenaryMooring::solve_line(std::size_t k, const Eigen::Ve
 Eigen::Vector3d CatenaryMooring::point_position(int point, const PlatformMotion& platform,
                                                 const std::vector<Eigen::Vector3d>* connects) const {
   const auto& p = system_.points[static_cast<std::size_t>(point)];
-  if (p.kind == MooringPoint::Kind::Vessel) return platform.reference + platform.translation + platform.arm(p.position);
+  if (p.kind == MooringPoint::Kind::Vessel) return platform.position(p.position);
   if (p.kind == MooringPoint::Kind::Connect && connects) return (*connects)[std::size_t(connect_index_[point])];
   return p.position;
 }
@@ -335,9 +335,10 @@ std::vector<ChannelInfo> CatenaryMooring::channels() const {
   return out;
 }
 
-void CatenaryMooring::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const std::any& discrete,
+void CatenaryMooring::outputs(const Context&, Eigen::Ref<const Eigen::VectorXd>, const std::any& discrete,
                               Eigen::Ref<Eigen::VectorXd> values) const {
-  const Solved solved = solve(c, std::any_cast<Solved>(&discrete), nullptr);
+  // Outputs are taken at accepted states, where update() has just solved the lines.
+  const auto& solved = std::any_cast<const Solved&>(discrete);
   for (std::size_t k = 0; k < lines_.size(); ++k) {
     values[Eigen::Index(2 * k)] = solved.to_tension[k];
     values[Eigen::Index(2 * k + 1)] = solved.from_tension[k];

@@ -384,17 +384,21 @@ LumpedMooring::Lines LumpedMooring::quasi_static_lines(const Eigen::VectorXd& q)
   return out;
 }
 
+void LumpedMooring::vessel_motion(const PlatformMotion& platform, std::vector<Eigen::Vector3d>& position,
+                                  std::vector<Eigen::Vector3d>& velocity) const {
+  position.clear();
+  velocity.clear();
+  for (const auto& p : system_.points) {
+    if (p.kind != MooringPoint::Kind::Vessel) continue;
+    position.push_back(platform.position(p.position));
+    velocity.push_back(platform.velocity_at(p.position));
+  }
+}
+
 void LumpedMooring::finish(const Context& c, Lines& lines, bool waves) const {
   const auto& platform = c.platform();
   lines.t = c.t;
-  lines.vessel_position.clear();
-  lines.vessel_velocity.clear();
-  for (const auto& p : system_.points) {
-    if (p.kind != MooringPoint::Kind::Vessel) continue;
-    const Eigen::Vector3d arm = platform.arm(p.position);
-    lines.vessel_position.push_back(platform.reference + platform.translation + arm);
-    lines.vessel_velocity.push_back(platform.velocity + platform.omega.cross(arm));
-  }
+  vessel_motion(platform, lines.vessel_position, lines.vessel_velocity);
   LineOde ode(*this, 1.0, waves);
   ode.path(c.t, c.t, lines.vessel_position, lines.vessel_velocity, lines.vessel_position, lines.vessel_velocity);
   std::vector<Eigen::Vector3d> to, from;
@@ -508,14 +512,8 @@ void LumpedMooring::update(const Context& c, std::any& discrete) const {
   auto& lines = std::any_cast<Lines&>(discrete);
   const double span = c.t - lines.t;
   if (!(span > 0.0)) return;
-  const auto& platform = c.platform();
   std::vector<Eigen::Vector3d> position, velocity;
-  for (const auto& p : system_.points) {
-    if (p.kind != MooringPoint::Kind::Vessel) continue;
-    const Eigen::Vector3d arm = platform.arm(p.position);
-    position.push_back(platform.reference + platform.translation + arm);
-    velocity.push_back(platform.velocity + platform.omega.cross(arm));
-  }
+  vessel_motion(c.platform(), position, velocity);
   LineOde ode(*this, 1.0, system_.lumped.wave_kinematics);
   ode.path(lines.t, c.t, lines.vessel_position, lines.vessel_velocity, position, velocity);
   const auto integrator = make_integrator("rk4", system_.source);

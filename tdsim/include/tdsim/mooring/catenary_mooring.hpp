@@ -38,11 +38,13 @@ class CatenaryMooring final : public Component {
   void update(const Context& c, std::any& discrete) const override;
   void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
-  /// −∂F/∂q of the platform's DOFs at rest, by central differences of the exact line forces.
+  /// −∂F/∂q of the platform's DOFs at the model's operating point, by central differences of the
+  /// exact line forces.
   void add_linear(double omega, LinearModel& model) const override;
   /// Every line's `segments` + 1 nodes on its catenary, from `from` to `to`.
   std::vector<std::vector<Eigen::Vector3d>> shapes(const Context& c, const std::any& discrete) const override;
   std::vector<ChannelInfo> channels() const override;
+  /// The tensions of the held solve (outputs are taken at accepted states, just updated).
   void outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete,
                Eigen::Ref<Eigen::VectorXd> values) const override;
 

@@ -92,6 +92,9 @@ class LumpedMooring final : public Component {
   /// Sets the held fairleads, tensions and force of `lines` at c from `lines.state` (after a
   /// settling or an update), with the wave kinematics when `waves`.
   void finish(const Context& c, Lines& lines, bool waves) const;
+  /// Every vessel point's position (m) and velocity (m/s) with the platform's motion, in point order.
+  void vessel_motion(const PlatformMotion& platform, std::vector<Eigen::Vector3d>& position,
+                     std::vector<Eigen::Vector3d>& velocity) const;
 
   const Structure& structure_;
   MooringSystem system_;
