@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "../meshes/helpers.hpp"
@@ -100,6 +101,70 @@ double dissipated(const std::vector<Sample>& samples, std::size_t first) {
   for (std::size_t i = first + 1; i < samples.size(); ++i)
     work -= 0.5 * (samples[i].force + samples[i - 1].force) * (samples[i].x - samples[i - 1].x);
   return work;
+}
+
+/// One line in its vertical plane: u along the seabed from the anchor towards the fairlead, z up (m).
+struct PlaneLine {
+  double length, weight, ea;  ///< unstretched m, N/m in water, N
+  Eigen::Vector2d fairlead;   ///< (u, z) of the fairlead, the anchor at (0, z_seabed)
+  double seabed;              ///< z of the seabed
+};
+
+/// The fairlead tension (N) of an elastic line under its weight and a distributed load f(s) (N per
+/// unstretched metre, (u, z), s from the anchor) over a frictionless seabed, by shooting: from the
+/// anchor the tension stays horizontal on the seabed (the seabed takes f_z; f_u changes it) up to the
+/// touchdown s_b, then dT/ds = w ẑ − f, dr/ds = (1 + |T|/EA) T/|T| (RK4, 0.5 m steps) to s = L.
+/// Unknowns (H_anchor, p) by Newton on the fairlead's position, from the guess given: p ≥ 0 is s_b;
+/// p < 0 lifts the whole line, the anchor pulled up by −p w (the catenary continued below it).
+/// Independent of tdsim's catenary (closed form) and of its lumped lines.
+double loaded_fairlead_tension(const PlaneLine& line, const std::function<Eigen::Vector2d(double)>& load,
+                               Eigen::Vector2d guess) {
+  const auto shoot = [&](const Eigen::Vector2d& unknowns, double& tension) {
+    const double touchdown = std::max(unknowns[1], 0.0);
+    Eigen::Vector4d y(0.0, line.seabed, unknowns[0], std::max(-unknowns[1], 0.0) * line.weight);  // u, z, T_u, T_z
+    const int flat = int(std::ceil(touchdown / 0.5));
+    for (int i = 0; i < flat; ++i) {  // on the seabed: midpoint rule
+      const double h = touchdown / flat, mid = (i + 0.5) * h;
+      const double t_mid = y[2] - 0.5 * h * load(mid)[0];
+      y[0] += h * (1.0 + t_mid / line.ea);
+      y[2] -= h * load(mid)[0];
+    }
+    const auto rate = [&](double s, const Eigen::Vector4d& state) {
+      const Eigen::Vector2d t = state.tail<2>();
+      const double magnitude = t.norm();
+      const Eigen::Vector2d f = load(s);
+      Eigen::Vector4d d;
+      d << (1.0 + magnitude / line.ea) * t / magnitude, -f[0], line.weight - f[1];
+      return d;
+    };
+    const int steps = int(std::ceil((line.length - touchdown) / 0.5));
+    const double h = (line.length - touchdown) / steps;
+    for (int i = 0; i < steps; ++i) {
+      const double s = touchdown + i * h;
+      const Eigen::Vector4d k1 = rate(s, y), k2 = rate(s + 0.5 * h, y + 0.5 * h * k1),
+                            k3 = rate(s + 0.5 * h, y + 0.5 * h * k2), k4 = rate(s + h, y + h * k3);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    tension = y.tail<2>().norm();
+    return Eigen::Vector2d(y.head<2>() - line.fairlead);
+  };
+  Eigen::Vector2d unknowns = guess;
+  double tension = 0.0;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const Eigen::Vector2d miss = shoot(unknowns, tension);
+    if (miss.norm() < 1e-7) return tension;
+    Eigen::Matrix2d jacobian;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::Vector2d nudged = unknowns;
+      const double step = j == 0 ? 1.0 : 1e-3;  // N, m
+      nudged[j] += step;
+      double unused;
+      jacobian.col(j) = (shoot(nudged, unused) - miss) / step;
+    }
+    unknowns -= jacobian.lu().solve(miss);
+  }
+  ADD_FAILURE() << "the shooting did not converge";
+  return tension;
 }
 
 }  // namespace
@@ -279,16 +344,25 @@ TEST(LumpedMooring, ImexStaysStableAtItsOwnStep) {
   }
 }
 
-// At 0.005 Hz the lines follow the catenary: without drag within 2 % at every sample; with the
-// deck's drag the upwind line's tension runs ±2.4 % around it (drag hysteresis: lower while the
-// fairlead moves towards the anchor), and the mean of the two passes through the same surge is
-// within 1 %.
+// At 0.005 Hz the lines follow the catenary: without drag within 2 % at every sample. With the
+// deck's drag the upwind line's tension runs ±2.4 % around it — lower while the fairlead moves
+// towards the anchor, so the mean of the two passes through the same surge is within 1 % — and
+// that is the drag of the line's own motion: its touchdown sweeps the seabed several times faster
+// than the fairlead moves. The quasi-static line loaded with that drag (every point's velocity from
+// the catenary's shapes at x ± 1 cm, Morison drag with the deck's cdn normal and cdt along the line,
+// solved by shooting) gives the lumped line's tension within 1 % at every sample (0.55 % measured),
+// and after the first 10 s (the start from rest rings the line) within a quarter of the drag's
+// effect (3.9 of 23.3 kN measured; the rest is the line's inertia at the turning points and its 20
+// segments).
 TEST(LumpedMooring, SlowSurgeGivesTheQuasiStaticTensions) {
   Fixture f;
   const tdsim::CatenaryMooring catenary(f.structure, oc3_lines(), sea);
-  const auto errors = [&](const tdsim::MooringSystem& lines) {
-    const tdsim::LumpedMooring lumped(f.structure, lines, sea, f.waves, surge(-10.0), f.notes);
-    const auto samples = drive(lumped, f.structure, 10.0, 0.005, 1.0, 0.05);
+  constexpr double amplitude = 10.0, frequency = 0.005;
+  const auto run = [&](const tdsim::MooringSystem& lines) {
+    const tdsim::LumpedMooring lumped(f.structure, lines, sea, f.waves, surge(-amplitude), f.notes);
+    return drive(lumped, f.structure, amplitude, frequency, 1.0, 0.05);
+  };
+  const auto errors = [&](const std::vector<Sample>& samples) {
     double worst = 0.0, worst_mean = 0.0;
     const std::size_t last = samples.size() - 1;
     for (std::size_t i = 0; i <= last / 2; i += 40) {
@@ -304,10 +378,58 @@ TEST(LumpedMooring, SlowSurgeGivesTheQuasiStaticTensions) {
   };
   auto no_drag = oc3_lines();
   no_drag.types[0].cdn = no_drag.types[0].cdt = 0.0;
-  EXPECT_LT(errors(no_drag).first, 0.02);
-  const auto [worst, worst_mean] = errors(oc3_lines());
+  EXPECT_LT(errors(run(no_drag)).first, 0.02);
+  const auto samples = run(oc3_lines());
+  const auto [worst, worst_mean] = errors(samples);
   EXPECT_LT(worst, 0.03);
   EXPECT_LT(worst_mean, 0.01);
+
+  // Line 1 (anchor at +x: the fairlead surges along its plane).
+  const auto& chain = oc3_lines().types[0];
+  const double area = pi * chain.diameter * chain.diameter / 4.0;
+  const PlaneLine plane{902.2, sea.gravity * (chain.mass_per_length - sea.density * area), chain.ea, {}, -320.0};
+  const Eigen::Vector3d along = -Eigen::Vector3d::UnitX();  // from the anchor towards the fairlead
+  constexpr int nodes = 180;
+  const double omega = 2.0 * pi * frequency;
+  double worst_loaded = 0.0, worst_drag = 0.0, worst_explained = 0.0;
+  for (std::size_t i = 0; i < samples.size(); i += 40) {
+    const double x = samples[i].x, velocity = amplitude * omega * std::sin(omega * samples[i].t);
+    const auto here = catenary.report(surge(x), nodes)[0];
+    const auto ahead = catenary.report(surge(x + 0.01), nodes)[0], behind = catenary.report(surge(x - 0.01), nodes)[0];
+    std::vector<Eigen::Vector2d> drag(nodes + 1);
+    for (int n = 0; n <= nodes; ++n) {
+      const Eigen::Vector3d v = (ahead.shape[n] - behind.shape[n]) / 0.02 * velocity;
+      const Eigen::Vector3d tangent =
+          (here.shape[std::min(n + 1, nodes)] - here.shape[std::max(n - 1, 0)]).normalized();
+      const double v_t = v.dot(tangent);
+      const Eigen::Vector3d v_n = v - v_t * tangent;
+      const Eigen::Vector3d force = -0.5 * sea.density * chain.cdn * chain.diameter * v_n.norm() * v_n -
+                                    0.5 * sea.density * chain.cdt * pi * chain.diameter * std::abs(v_t) * v_t * tangent;
+      drag[n] = {force.dot(along), force.z()};
+    }
+    const auto load = [&](double s) {
+      const double at = std::clamp(s / plane.length * nodes, 0.0, double(nodes) - 1e-9);
+      const int n = int(at);
+      return Eigen::Vector2d((n + 1 - at) * drag[n] + (at - n) * drag[n + 1]);
+    };
+    PlaneLine line = plane;
+    line.fairlead = {853.87 - (5.2 + x), -70.0};
+    const Eigen::Vector2d guess(here.horizontal, here.seabed_length);
+    // Without a load the shooting is the closed-form catenary, touching down or (near x = −10 m,
+    // V > w L) lifted whole.
+    const auto no_load = [](double) { return Eigen::Vector2d::Zero(); };
+    EXPECT_NEAR(loaded_fairlead_tension(line, no_load, guess), here.fairlead_tension, 1e-6 * here.fairlead_tension);
+    const double loaded = loaded_fairlead_tension(line, load, guess), lumped = samples[i].tension[0];
+    worst_loaded = std::max(worst_loaded, std::abs(lumped / loaded - 1.0));
+    worst_drag = std::max(worst_drag, std::abs(lumped - here.fairlead_tension));
+    if (samples[i].t >= 10.0) worst_explained = std::max(worst_explained, std::abs(lumped - loaded));
+  }
+  fmt::print(
+      "line 1 under drag: the lumped tension within {:.2f} % of the loaded quasi-static line's; "
+      "{:.1f} kN from the catenary's, {:.1f} kN from the loaded line's\n",
+      100.0 * worst_loaded, 1e-3 * worst_drag, 1e-3 * worst_explained);
+  EXPECT_LT(worst_loaded, 0.01);
+  EXPECT_LT(worst_explained, 0.25 * worst_drag);
 }
 
 TEST(LumpedMooring, FastSurgeDissipatesThroughDrag) {
