@@ -11,6 +11,7 @@ add_library(meshes
   src/mesh.cpp
   src/mesh_io.cpp
   src/primitives.cpp
+  src/quadrature.cpp
   src/substructure.cpp
   src/symmetry.cpp
 )

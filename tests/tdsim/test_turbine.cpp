@@ -413,3 +413,38 @@ TEST(Turbine, BadInputIsOneSentence) {
                 .find("libnothere.so"),
             std::string::npos);
 }
+
+// The structure sections of the turbine file (ElastoDyn's tower and blade data, converted): a bad
+// mode shape, station or damping ratio is one sentence naming the file and line.
+TEST(Turbine, BadStructureIsOneSentence) {
+  const auto path = test::source_dir() / "examples/nrel5mw/turbine.yaml";
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto dir = test::scratch_dir("turbine-bad-structure");
+  const auto message = [&](const std::string& from, const std::string& to) {
+    const auto file = dir / "turbine.yaml";
+    std::ofstream(file) << test::replaced(text, from, to);
+    try {
+      tdsim::read_turbine_file(file);
+    } catch (const meshes::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto expect = [&](const std::string& from, const std::string& to, const std::string& part) {
+    const std::string m = message(from, to);
+    EXPECT_NE(m.find(part), std::string::npos) << m;
+    EXPECT_NE(m.find("turbine.yaml:"), std::string::npos) << m;
+  };
+  expect("- [0.8689, 0.2205, -0.0908, 0.1167, -0.1154]", "- [0.8689, 0.2205, -0.0908, 0.1167, -0.2154]",
+         "the mode shape's coefficients sum to 0.8999; they must sum to 1");
+  expect("- [0.1, 4345.28, 517644000000.0, 517644000000.0]", "- [0.1, 4345.28, -517644000000.0, 517644000000.0]",
+         "expected a positive mass per length and stiffness");
+  expect("- [0.1, 4345.28, 517644000000.0, 517644000000.0]", "- [0.25, 4345.28, 517644000000.0, 517644000000.0]",
+         "expected fractions increasing, got 0.2 after 0.25");
+  expect("- [1.0, 0.375, 0.0, 10.7870698, 170000.0, 5010000.0]", "- [1.5, 0.375, 0.0, 10.7870698, 170000.0, 5010000.0]",
+         "expected the last section at fraction 1 (the tip), got 1.5");
+  expect("damping_ratios: [0.01, 0.01]", "damping_ratios: [0.01]", "expected 2 damping ratios");
+  expect("- [0.3627, 2.5337, -3.5772, 2.376, -0.6952]", "- [0.3627, 2.5337, -3.5772, 2.376]",
+         "expected the 5 coefficients of x^2 ... x^6");
+}

@@ -13,15 +13,13 @@
 #include <complex>
 #include <vector>
 
+#include "meshes/quadrature.hpp"
+
 namespace bemgen {
 
 using Complex = std::complex<double>;
 
-/// The n-point Gauss–Legendre rule on [0, 1] (nodes by Newton's method on Pₙ).
-struct GaussRule {
-  explicit GaussRule(int n);
-  std::vector<double> node, weight;
-};
+using meshes::GaussRule;
 
 /// e^{z} E₁(z) for complex z ≠ 0 (principal branch, cut along the negative real axis).
 Complex exp_e1(Complex z);

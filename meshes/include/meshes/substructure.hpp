@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <variant>
@@ -62,6 +63,18 @@ struct MassProperties {
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the component's own cog
 };
+
+/// Two bodies as one: total mass, common cog, inertia about it (parallel axes). a.mass + b.mass > 0.
+inline MassProperties combined(const MassProperties& a, const MassProperties& b) {
+  MassProperties sum;
+  sum.mass = a.mass + b.mass;
+  sum.cog = (a.mass * a.cog + b.mass * b.cog) / sum.mass;
+  for (const auto* p : {&a, &b}) {
+    const Eigen::Vector3d d = p->cog - sum.cog;
+    sum.inertia += p->inertia + p->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  }
+  return sum;
+}
 
 struct Component {
   std::string name;

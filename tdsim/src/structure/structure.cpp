@@ -37,22 +37,6 @@ Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
   return Eigen::Matrix3d::Identity() + c.c1 * s + c.c2 * s * s;
 }
 
-namespace {
-
-/// Two rigid bodies fixed together: the total mass, its cog and the inertia about it (parallel axes).
-meshes::MassProperties combined(const meshes::MassProperties& a, const meshes::MassProperties& b) {
-  meshes::MassProperties sum;
-  sum.mass = a.mass + b.mass;
-  sum.cog = (a.mass * a.cog + b.mass * b.cog) / sum.mass;
-  for (const auto* p : {&a, &b}) {
-    const Eigen::Vector3d d = p->cog - sum.cog;
-    sum.inertia += p->inertia + p->mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  }
-  return sum;
-}
-
-}  // namespace
-
 Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments,
                      const FlexibleModes& flexible, std::optional<double> gravity,
                      const std::vector<HingedBody>& hinged)
@@ -107,10 +91,10 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
     if (comp.joint) {
       bodies_.push_back({comp.name, c, *comp.mass});
     } else {
-      platform.mass = combined(platform.mass, *comp.mass);
+      platform.mass = meshes::combined(platform.mass, *comp.mass);
     }
   }
-  for (const auto& a : attachments) platform.mass = combined(platform.mass, a.mass);
+  for (const auto& a : attachments) platform.mass = meshes::combined(platform.mass, a.mass);
   bodies_.insert(bodies_.begin(), platform);
   for (std::size_t k = 0; k < hinged.size(); ++k) {
     bodies_.push_back({hinged[k].name, components + static_cast<int>(k), hinged[k].mass});

@@ -34,6 +34,105 @@ double non_negative(const meshes::ConfigNode& node, const std::string& key) {
   return value;
 }
 
+/// `sections:` rows of `columns` numbers, fractions from 0 to 1 increasing; `positive` the columns
+/// that must be > 0 (masses, stiffnesses).
+std::vector<std::vector<double>> read_sections(const meshes::ConfigNode& node, std::size_t columns,
+                                               const std::string& layout, const std::vector<std::size_t>& positive) {
+  const meshes::ConfigNode sections = node.child("sections");
+  if (!sections.is_sequence() || sections.size() < 2) sections.fail("expected at least two sections");
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < sections.size(); ++k) {
+    const auto row = sections.element(k);
+    auto v = row.as_numbers();
+    if (v.size() != columns) row.fail(fmt::format("expected [{}]", layout));
+    if (k == 0 && v[0] != 0.0)
+      row.fail(fmt::format("expected the first section at fraction 0 (the root), got {}", v[0]));
+    if (k > 0 && !(v[0] > rows.back()[0])) {
+      row.fail(fmt::format("expected fractions increasing, got {} after {}", v[0], rows.back()[0]));
+    }
+    if (k + 1 == sections.size() && v[0] != 1.0) {
+      row.fail(fmt::format("expected the last section at fraction 1 (the tip), got {}", v[0]));
+    }
+    for (const std::size_t c : positive) {
+      if (!(v[c] > 0.0)) row.fail(fmt::format("expected a positive mass per length and stiffness ([{}])", layout));
+    }
+    rows.push_back(std::move(v));
+  }
+  return rows;
+}
+
+/// A bending plane: `mass_column` and `stiffness_column` of the sections, and `plane:` with
+/// damping_ratios and mode_shapes (ElastoDyn's coefficients of ξ² … ξ⁶, Σ = 1 within ElastoDyn's 0.001).
+BendingPlane read_plane(const meshes::ConfigNode& node, const std::string& name,
+                        const std::vector<std::vector<double>>& sections, std::size_t mass_column,
+                        std::size_t stiffness_column, std::size_t modes) {
+  BendingPlane p;
+  for (const auto& row : sections) p.stations.push_back({row[0], row[mass_column], row[stiffness_column]});
+  const meshes::ConfigNode plane = node.child(name);
+  plane.allow_only({"damping_ratios", "mode_shapes"});
+  const meshes::ConfigNode shapes = plane.child("mode_shapes"), damping = plane.child("damping_ratios");
+  if (!shapes.is_sequence() || shapes.size() != modes) shapes.fail(fmt::format("expected {} mode shapes", modes));
+  p.damping_ratios = damping.as_numbers();
+  if (p.damping_ratios.size() != modes) damping.fail(fmt::format("expected {} damping ratios", modes));
+  for (const double ratio : p.damping_ratios) {
+    if (!(ratio >= 0.0 && ratio < 1.0)) damping.fail("expected damping ratios of critical in [0, 1)");
+  }
+  for (std::size_t k = 0; k < modes; ++k) {
+    const auto row = shapes.element(k);
+    ModeShape shape = ModeShape::polynomial(row.as_numbers());
+    if (shape.coefficients().size() != 5) row.fail("expected the 5 coefficients of x^2 ... x^6");
+    const double sum = shape.value(1.0);
+    if (std::abs(sum - 1.0) > 1e-3) {
+      row.fail(
+          fmt::format("the mode shape's coefficients sum to {:.6g}; they must sum to 1 (a unit tip deflection)", sum));
+    }
+    p.mode_shapes.push_back(std::move(shape));
+  }
+  return p;
+}
+
+TowerStructure read_tower_structure(const meshes::ConfigNode& node) {
+  node.allow_only({"base_height", "sections", "fore_aft", "side_side"});
+  const std::string layout = "fraction, mass per length, EI fore-aft, EI side-side";
+  const auto sections = read_sections(node, 4, layout, {1, 2, 3});
+  TowerStructure t;
+  t.base_height = node.number("base_height");
+  t.fore_aft = read_plane(node, "fore_aft", sections, 1, 2, 2);
+  t.side_side = read_plane(node, "side_side", sections, 1, 3, 2);
+  return t;
+}
+
+/// `tower:`: the aerodynamic stations and the structure.
+void read_tower(const meshes::ConfigNode& tower, TurbineDefinition& t) {
+  tower.allow_only({"stations", "structure"});
+  if (const auto structure = tower.optional_child("structure")) t.tower_structure = read_tower_structure(*structure);
+  if (const auto stations = tower.optional_child("stations")) {
+    if (!stations->is_sequence() || stations->size() < 2) stations->fail("expected at least two tower stations");
+    for (std::size_t k = 0; k < stations->size(); ++k) {
+      const auto row = stations->element(k);
+      const auto v = row.as_numbers();
+      if (v.size() != 3) row.fail("expected [elevation, diameter, drag coefficient]");
+      if (!(v[1] > 0.0)) row.fail(fmt::format("expected a diameter > 0 m, got {}", v[1]));
+      if (k > 0 && !(v[0] > t.tower.back().elevation)) row.fail("expected elevations increasing");
+      t.tower.push_back({.elevation = v[0], .diameter = v[1], .drag = v[2]});
+    }
+  }
+}
+
+BladeStructure read_blade_structure(const meshes::ConfigNode& node) {
+  node.allow_only({"sections", "flap", "edge"});
+  const std::string layout = "fraction, pitch axis, structural twist (deg), mass per length, EI flapwise, EI edgewise";
+  const auto sections = read_sections(node, 6, layout, {3, 4, 5});
+  BladeStructure b;
+  for (const auto& row : sections) {
+    b.pitch_axis.push_back(row[1]);
+    b.structural_twist.push_back(row[2] * deg);
+  }
+  b.flap = read_plane(node, "flap", sections, 3, 4, 2);
+  b.edge = read_plane(node, "edge", sections, 3, 5, 1);
+  return b;
+}
+
 }  // namespace
 
 double TurbineDefinition::tower_top_height() const {
@@ -79,7 +178,46 @@ meshes::MassProperties TurbineDefinition::rotor_mass_in_rotor_frame() const {
   return m;
 }
 
-TurbineDefinition read_turbine_file(const std::filesystem::path& path) {
+meshes::MassProperties TurbineDefinition::rotor_nacelle_mass() const {
+  meshes::MassProperties rotor = rotor_mass_in_rotor_frame();
+  Eigen::Matrix3d frame;  // rotor frame → nacelle axes: x the shaft, z up in its vertical plane
+  frame << shaft_axis(), rotor_up().cross(shaft_axis()), rotor_up();
+  rotor.cog = apex() + frame * rotor.cog;
+  rotor.inertia = frame * rotor.inertia * frame.transpose();
+  return meshes::combined(nacelle, rotor);
+}
+
+Beam TurbineDefinition::tower_beam(bool fore_aft, double gravity) const {
+  if (!tower_structure) {
+    throw meshes::InputError(fmt::format("{}: the tower has no structure (tower.structure)", file.string()));
+  }
+  const meshes::MassProperties top = rotor_nacelle_mass();
+  Beam b;
+  b.name = fmt::format("{}: tower.structure ({})", file.string(), fore_aft ? "fore-aft" : "side-side");
+  b.length = tower_top_height() - tower_structure->base_height;
+  b.stations = (fore_aft ? tower_structure->fore_aft : tower_structure->side_side).stations;
+  // Fore-aft the top turns about the nacelle's y axis, side-side about its x axis.
+  b.tip = {top.mass, top.cog.z(), fore_aft ? top.inertia(1, 1) : top.inertia(0, 0)};
+  b.axial_gravity = gravity;
+  return b;
+}
+
+Beam TurbineDefinition::blade_beam(bool flap, double rotor_speed) const {
+  if (!blade_structure) {
+    throw meshes::InputError(fmt::format("{}: the blades have no structure (blades.structure)", file.string()));
+  }
+  Beam b;
+  b.name = fmt::format("{}: blades.structure ({})", file.string(), flap ? "flap" : "edge");
+  b.length = rotor.tip_radius - rotor.hub_radius;
+  b.stations = (flap ? blade_structure->flap : blade_structure->edge).stations;
+  b.rotor_speed = rotor_speed;
+  b.root_radius = rotor.hub_radius;
+  b.in_plane_of_rotation = !flap;
+  return b;
+}
+
+TurbineDefinition read_turbine_file(const std::filesystem::path& path,
+                                    const std::optional<std::filesystem::path>& tower_file) {
   const meshes::ConfigNode root = meshes::ConfigNode::load_file(path);
   root.allow_only({"rotor", "aerodynamics", "tower", "nacelle", "hub", "blades", "drivetrain", "controller"});
   TurbineDefinition t;
@@ -92,30 +230,26 @@ TurbineDefinition read_turbine_file(const std::filesystem::path& path) {
     if (a->has("stall_time_constant")) t.dynamic_stall.time_constant_factor = a->positive("stall_time_constant");
     t.dynamic_inflow.enabled = a->boolean_or("dynamic_inflow", false);
   }
-  if (const auto tower = root.optional_child("tower")) {
-    tower->allow_only({"stations"});
-    const meshes::ConfigNode stations = tower->child("stations");
-    if (!stations.is_sequence() || stations.size() < 2) stations.fail("expected at least two tower stations");
-    for (std::size_t k = 0; k < stations.size(); ++k) {
-      const auto row = stations.element(k);
-      const auto v = row.as_numbers();
-      if (v.size() != 3) row.fail("expected [elevation, diameter, drag coefficient]");
-      if (!(v[1] > 0.0)) row.fail(fmt::format("expected a diameter > 0 m, got {}", v[1]));
-      if (k > 0 && !(v[0] > t.tower.back().elevation)) row.fail("expected elevations increasing");
-      t.tower.push_back({.elevation = v[0], .diameter = v[1], .drag = v[2]});
-    }
+  if (tower_file) {
+    const meshes::ConfigNode replacement = meshes::ConfigNode::load_file(*tower_file);
+    replacement.allow_only({"tower"});
+    read_tower(replacement.child("tower"), t);
+  } else if (const auto tower = root.optional_child("tower")) {
+    read_tower(*tower, t);
   }
   if (t.tower_potential && t.tower.empty())
     root.child("aerodynamics").child("tower_potential").fail("the tower's influence needs its stations (tower:)");
 
   const meshes::ConfigNode nacelle = root.child("nacelle");
-  nacelle.allow_only({"shaft_height", "mass", "cog", "inertia"});
+  nacelle.allow_only({"shaft_height", "mass", "cog", "inertia", "yaw_stiffness", "yaw_damping"});
   t.shaft_height = nacelle.number("shaft_height");
   t.nacelle.mass = non_negative(nacelle, "mass");
   t.nacelle.cog = nacelle.vector3_or("cog", Eigen::Vector3d::Zero());
   const Eigen::Vector3d inertia = nacelle.vector3_or("inertia", Eigen::Vector3d::Zero());
   if (!(inertia.minCoeff() >= 0.0)) nacelle.child("inertia").fail("expected principal inertias of zero or more");
   t.nacelle.inertia = inertia.asDiagonal();
+  t.yaw_stiffness = nacelle.has("yaw_stiffness") ? non_negative(nacelle, "yaw_stiffness") : 0.0;
+  t.yaw_damping = nacelle.has("yaw_damping") ? non_negative(nacelle, "yaw_damping") : 0.0;
 
   const meshes::ConfigNode hub = root.child("hub");
   hub.allow_only({"mass", "inertia", "cm"});
@@ -124,7 +258,7 @@ TurbineDefinition read_turbine_file(const std::filesystem::path& path) {
   t.hub_cm = hub.number_or("cm", 0.0);
 
   const meshes::ConfigNode blades = root.child("blades");
-  blades.allow_only({"mass", "first_moment", "second_moment"});
+  blades.allow_only({"mass", "first_moment", "second_moment", "structure"});
   t.blade_mass = non_negative(blades, "mass");
   t.blade_first_moment = non_negative(blades, "first_moment");
   t.blade_second_moment = non_negative(blades, "second_moment");
@@ -133,14 +267,19 @@ TurbineDefinition read_turbine_file(const std::filesystem::path& path) {
       t.blade_second_moment > t.blade_first_moment * span * (1.0 + 1e-9)) {
     blades.fail(fmt::format("the first and second mass moments put the blade's mass beyond its {:g} m span", span));
   }
+  if (const auto structure = blades.optional_child("structure")) t.blade_structure = read_blade_structure(*structure);
 
   const meshes::ConfigNode drivetrain = root.child("drivetrain");
-  drivetrain.allow_only({"gearbox_ratio", "generator_inertia", "generator_efficiency"});
+  drivetrain.allow_only(
+      {"gearbox_ratio", "generator_inertia", "generator_efficiency", "torsional_stiffness", "torsional_damping"});
   t.gearbox_ratio = drivetrain.positive("gearbox_ratio");
   t.generator_inertia = non_negative(drivetrain, "generator_inertia");
   t.generator_efficiency = drivetrain.positive("generator_efficiency");
   if (t.generator_efficiency > 1.0)
     drivetrain.child("generator_efficiency").fail("expected an efficiency of at most 1");
+  t.drivetrain_stiffness =
+      drivetrain.has("torsional_stiffness") ? non_negative(drivetrain, "torsional_stiffness") : 0.0;
+  t.drivetrain_damping = drivetrain.has("torsional_damping") ? non_negative(drivetrain, "torsional_damping") : 0.0;
 
   if (const auto c = root.optional_child("controller")) t.controller = parse_baseline_parameters(*c);
   return t;
