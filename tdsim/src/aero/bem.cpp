@@ -17,9 +17,10 @@ constexpr double pi = std::numbers::pi;
 // Ning's ε: the brackets stop short of φ = 0 and φ = π, where the residual is singular.
 constexpr double bracket_margin = 1e-6;
 
-/// Prandtl's factor for a distance `gap` (m) from the tip or hub edge at `distance` from the apex.
-double prandtl(int blades, double gap, double distance, double sin_phi) {
-  const double f = 0.5 * blades * gap / (distance * std::abs(sin_phi));
+/// Prandtl's factor F = (2/π) acos(exp(−f)), f = scale/|sin φ|: for the tip, scale = (B/2)(R − r)/r;
+/// for the hub, (B/2)(r − R_hub)/R_hub (per element, BladeElementMomentum's constructor).
+double prandtl(double scale, double sin_phi) {
+  const double f = scale / std::abs(sin_phi);
   // exp(−37) < 1e-16: F is 1 to rounding, and most elements are that far from the hub.
   if (f > 37.0) return 1.0;
   const double x = std::exp(-f);
@@ -103,12 +104,15 @@ BladeElementMomentum::BladeElementMomentum(Rotor rotor, BemOptions options)
     }
     const double distance = rotor_.hub_radius + node.span;
     const double radius = distance * cone;
-    elements_.push_back({.distance = distance,
-                         .radius = radius,
-                         .solidity = rotor_.blade_count * node.chord / (2.0 * pi * radius),
-                         .chord = node.chord,
-                         .twist = node.twist,
-                         .airfoil = node.airfoil});
+    elements_.push_back(
+        {.distance = distance,
+         .radius = radius,
+         .tip_loss_scale = 0.5 * rotor_.blade_count * (rotor_.tip_radius - distance) / distance,
+         .hub_loss_scale = 0.5 * rotor_.blade_count * (distance - rotor_.hub_radius) / rotor_.hub_radius,
+         .solidity = rotor_.blade_count * node.chord / (2.0 * pi * radius),
+         .chord = node.chord,
+         .twist = node.twist,
+         .airfoil = node.airfoil});
   }
 }
 
@@ -116,14 +120,14 @@ ResidualTerms BladeElementMomentum::residual(std::size_t node, double phi, doubl
                                              std::size_t& polar_hint) const {
   const Element& e = elements_.at(node);
   const double reynolds = std::sqrt(vx * vx + vy * vy) * e.chord / rotor_.kinematic_viscosity;
-  return residual(e, phi, vy / vx, reynolds, pitch, polar_hint);
+  return residual(e, phi, std::sin(phi), std::cos(phi), vy / vx, reynolds, pitch, polar_hint);
 }
 
-ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, double lambda_r, double reynolds,
-                                             double pitch, std::size_t& polar_hint) const {
+ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, double s, double c, double lambda_r,
+                                             double reynolds, double pitch, std::size_t& polar_hint) const {
   ResidualTerms t;
-  const double s = std::sin(phi);
-  const double c = std::cos(phi);
+  t.sin_phi = s;
+  t.cos_phi = c;
   t.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - pitch, reynolds, polar_hint);
   const double cl = t.coefficients.cl;
   const double cd = options_.drag_in_induction ? t.coefficients.cd : 0.0;
@@ -131,8 +135,8 @@ ResidualTerms BladeElementMomentum::residual(const Element& e, double phi, doubl
   const double ct = cl * s - cd * c;
 
   double loss = 1.0;
-  if (options_.tip_loss) loss *= prandtl(rotor_.blade_count, rotor_.tip_radius - e.distance, e.distance, s);
-  if (options_.hub_loss) loss *= prandtl(rotor_.blade_count, e.distance - rotor_.hub_radius, rotor_.hub_radius, s);
+  if (options_.tip_loss) loss *= prandtl(e.tip_loss_scale, s);
+  if (options_.hub_loss) loss *= prandtl(e.hub_loss_scale, s);
   t.loss_factor = loss;
 
   const double scale = e.solidity / (4.0 * loss * s);
@@ -173,10 +177,21 @@ void set_loads(ElementSolution& out, const PolarCoefficients& c, double q_chord,
   out.tangential_force = q_chord * w2 * (c.cl * s - c.cd * co);
 }
 
-void remember_angle(WarmStart& warm, double phi) {
+void remember_angle(WarmStart& warm, double phi, double sin_phi, double cos_phi) {
   warm.solved_angle = phi;
-  warm.solved_sin = std::sin(phi);
-  warm.solved_cos = std::cos(phi);
+  warm.solved_sin = sin_phi;
+  warm.solved_cos = cos_phi;
+}
+
+/// |δ| up to which small_angle_sin_cos is exact to round-off.
+constexpr double near_angle = 0.02;
+
+/// sin δ and cos δ for |δ| ≤ near_angle by their series: the first terms left out, δ⁹/9! and δ¹⁰/10!,
+/// are below 1e-21 there.
+std::pair<double, double> small_angle_sin_cos(double delta) {
+  const double d2 = delta * delta;
+  return {delta * (1.0 - d2 * (1.0 / 6.0) * (1.0 - d2 * (1.0 / 20.0) * (1.0 - d2 * (1.0 / 42.0)))),
+          1.0 - d2 * 0.5 * (1.0 - d2 * (1.0 / 12.0) * (1.0 - d2 * (1.0 / 30.0) * (1.0 - d2 * (1.0 / 56.0))))};
 }
 
 /// atan2(wx, wy) as the last solve's φ plus the turn δ from its triangle to this one: tan δ = t, a
@@ -204,13 +219,28 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     // At the very root or tip the Prandtl factor is 0: no circulation, no load.
     out.inflow_angle = std::atan2(vx, vy);
     out.angle_of_attack = out.inflow_angle - e.twist - inflow.pitch;
-    remember_angle(warm, out.inflow_angle);
+    remember_angle(warm, out.inflow_angle, std::sin(out.inflow_angle), std::cos(out.inflow_angle));
     return out;
   }
   const double reynolds = std::sqrt(vx * vx + vy * vy) * e.chord / rotor_.kinematic_viscosity;
   const double lambda_r = vy / vx;
   std::size_t hint = warm.polar_hint;
-  auto f = [&](double phi) { return residual(e, phi, lambda_r, reynolds, inflow.pitch, hint); };
+  // The residuals of a solve lie close together: sin φ and cos φ from the last angle where they were
+  // computed (none yet: NaN), by the angle sums, while that is exact to round-off.
+  double anchor = std::numeric_limits<double>::quiet_NaN(), anchor_sin = 0.0, anchor_cos = 1.0;
+  auto f = [&](double phi) {
+    double s, c;
+    if (std::abs(phi - anchor) <= near_angle) {
+      const auto [sin_delta, cos_delta] = small_angle_sin_cos(phi - anchor);
+      s = anchor_sin * cos_delta + anchor_cos * sin_delta;
+      c = anchor_cos * cos_delta - anchor_sin * sin_delta;
+    } else {
+      s = anchor_sin = std::sin(phi);
+      c = anchor_cos = std::cos(phi);
+      anchor = phi;
+    }
+    return residual(e, phi, s, c, lambda_r, reynolds, inflow.pitch, hint);
+  };
 
   ResidualTerms terms;
   double phi = 0.0;
@@ -219,6 +249,8 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     // Outside the turbine's working quadrant (reversed or tangential-less flow: a parked or
     // backwards-turning rotor): the airfoil alone, without induction.
     phi = std::atan2(vx, vy);
+    terms.sin_phi = std::sin(phi);
+    terms.cos_phi = std::cos(phi);
     terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
     solved = true;
   } else if (warm.valid && warm.inflow_angle > 0.0 && warm.inflow_angle <= 0.5 * pi) {
@@ -280,6 +312,8 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
       // Not reached for vx, vy > 0 (Ning 2014 proves a bracket exists): no induction.
       phi = std::atan2(vx, vy);
       terms = ResidualTerms{};
+      terms.sin_phi = std::sin(phi);
+      terms.cos_phi = std::cos(phi);
       terms.coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
     }
   }
@@ -295,13 +329,16 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
     // At fixed φ only the last term of f depends on λ_r: ∂f/∂λ_r = cos φ (1 − k')/λ_r², and the
     // implicit function theorem gives dφ/dλ_r = −(∂f/∂λ_r)/(∂f/∂φ).
     const double kp = ap / (1.0 + ap);
-    warm.angle_per_speed_ratio = -std::cos(phi) * (1.0 - kp) / (lambda_r * lambda_r * warm.slope);
+    warm.angle_per_speed_ratio = -terms.cos_phi * (1.0 - kp) / (lambda_r * lambda_r * warm.slope);
   }
   PolarCoefficients coefficients = terms.coefficients;
+  double sin_phi = terms.sin_phi, cos_phi = terms.cos_phi;
   if (options_.skewed_wake && inflow.skew_angle != 0.0) {
     const double chi = (1.0 + 0.6 * a) * inflow.skew_angle;
     a *= 1.0 + options_.skew_factor * e.distance / rotor_.tip_radius * std::tan(0.5 * chi) * inflow.cos_skew_azimuth;
     phi = std::atan2(vx * (1.0 - a), vy * (1.0 + ap));
+    sin_phi = std::sin(phi);
+    cos_phi = std::cos(phi);
     coefficients = rotor_.airfoils[e.airfoil].at(phi - e.twist - inflow.pitch, reynolds, hint);
   }
   out.axial_induction = a;
@@ -309,7 +346,7 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
   out.inflow_angle = phi;
   out.angle_of_attack = phi - e.twist - inflow.pitch;
   set_loads(out, coefficients, q_chord, vx * (1.0 - a), vy * (1.0 + ap));
-  remember_angle(warm, phi);
+  remember_angle(warm, phi, sin_phi, cos_phi);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include "meshes/error.hpp"
 #include "tdsim/aero/dynamic_inflow.hpp"
@@ -114,6 +115,7 @@ Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::s
   }
   const std::size_t n = rotor.nodes.size();
   for (const auto& node : rotor.nodes) distance_.push_back(rotor.hub_radius + node.span);
+  distance_sum_ = std::accumulate(distance_.begin(), distance_.end(), 0.0);
   weight_.assign(n, 0.0);
   for (std::size_t k = 0; k + 1 < n; ++k) {  // trapezoids between the nodes, as AeroDyn integrates
     const double half = 0.5 * (distance_[k + 1] - distance_[k]);
@@ -207,18 +209,25 @@ Turbine::Aero Turbine::aerodynamics(const Context& c, const Held& held, Solve so
     const Eigen::Vector3d along = body * blades_[b].along, radial = body * blades_[b].radial;
     const double pitch = held.demand.blade_pitch[b];
     const double cos_skew_azimuth = radial.dot(skew_direction);
+    // Along the blade the element frame is fixed and the element's velocity, apex_velocity +
+    // ω × (d along), linear in d: both terms in the element frame once per blade.
+    const Eigen::Vector3d spin = omega.cross(along);
+    const Eigen::Vector3d apex_in_element(apex_velocity.dot(normal), apex_velocity.dot(motion),
+                                          apex_velocity.dot(along));
+    const Eigen::Vector3d spin_in_element(spin.dot(normal), spin.dot(motion), spin.dot(along));
+    // The blade's loads as four sums: the force Σ w (F_n normal + F_t motion), and its moment about the
+    // apex along × Σ w d (F_n normal + F_t motion).
+    double normal_force = 0.0, tangential_force = 0.0, normal_moment = 0.0, tangential_moment = 0.0;
     for (std::size_t k = 0; k < nodes; ++k) {
       const std::size_t i = b * nodes + k;
       const Eigen::Vector3d arm = distance_[k] * along;
-      const Eigen::Vector3d velocity = apex_velocity + omega.cross(arm);
       Eigen::Vector3d wind = wind_->velocity(c.t, a.apex + arm);
       if (tower_potential) wind = aero::tower_potential_flow(tower, tower_axis, a.apex + arm - tower_origin, wind);
-      const aero::ElementInflow inflow{
-          .wind = {wind.dot(normal), wind.dot(motion), wind.dot(along)},
-          .element_velocity = {velocity.dot(normal), velocity.dot(motion), velocity.dot(along)},
-          .pitch = pitch,
-          .skew_angle = a.skew,
-          .cos_skew_azimuth = cos_skew_azimuth};
+      const aero::ElementInflow inflow{.wind = {wind.dot(normal), wind.dot(motion), wind.dot(along)},
+                                       .element_velocity = apex_in_element + distance_[k] * spin_in_element,
+                                       .pitch = pitch,
+                                       .skew_angle = a.skew,
+                                       .cos_skew_azimuth = cos_skew_azimuth};
       aero::ElementSolution e;
       if (solve == Solve::Held) {
         e = bem_.solve_with_induction(k, inflow, held.axial[i], held.tangential[i], held.warm[i]);
@@ -263,11 +272,15 @@ Turbine::Aero Turbine::aerodynamics(const Context& c, const Held& held, Solve so
             e, model.coefficients(e.angle_of_attack, reynolds(k, inflow), source.separation[i], hint),
             rotor.air_density, rotor.nodes[k].chord);
       }
-      const Eigen::Vector3d f = weight_[k] * (e.normal_force * normal + e.tangential_force * motion);
-      a.force += f;
-      a.moment += arm.cross(f);
-      a.disc_wind += wind - velocity;
+      normal_force += weight_[k] * e.normal_force;
+      tangential_force += weight_[k] * e.tangential_force;
+      normal_moment += weight_[k] * distance_[k] * e.normal_force;
+      tangential_moment += weight_[k] * distance_[k] * e.tangential_force;
+      a.disc_wind += wind;
     }
+    a.force += normal_force * normal + tangential_force * motion;
+    a.moment += along.cross(normal_moment * normal + tangential_moment * motion);
+    a.disc_wind -= static_cast<double>(nodes) * apex_velocity + distance_sum_ * spin;  // the elements' velocities
   }
   a.disc_wind /= static_cast<double>(blades_.size() * nodes);
   if (update) {

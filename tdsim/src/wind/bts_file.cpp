@@ -112,10 +112,11 @@ WindGrid read_bts(const std::filesystem::path& path) {
     if (!in.read(reinterpret_cast<char*>(step.data()), static_cast<std::streamsize>(2 * step_values))) {
       throw meshes::IoError(fmt::format("{}: cannot read time step {} of the TurbSim wind file", name, it + 1));
     }
-    float* out = grid.velocity.data() + grid_values * it;
+    // The file's plane into each point's series (WindGrid's layout).
     for (std::size_t i = 0; i < grid_values; ++i) {
-      const int c = static_cast<int>(i % 3);
-      out[i] = static_cast<float>((step[i] - static_cast<double>(scaling[2 * c + 1])) / scaling[2 * c]);
+      const int c = static_cast<int>(i % 3), point = static_cast<int>(i / 3);
+      grid.at(it, point / ny, point % ny, c) =
+          static_cast<float>((step[i] - static_cast<double>(scaling[2 * c + 1])) / scaling[2 * c]);
     }
   }
   return grid;
@@ -147,10 +148,13 @@ void write_bts(const std::filesystem::path& path, const WindGrid& grid) {
     }
     put<std::int32_t>(out, static_cast<std::int32_t>(grid.description.size()));
     out.write(grid.description.data(), static_cast<std::streamsize>(grid.description.size()));
+    // Plane by plane, as the file is (the grid holds each point's series).
     std::vector<std::int16_t> encoded(grid.velocity.size());
+    const std::size_t points = static_cast<std::size_t>(grid.ny) * grid.nz;
     for (std::size_t i = 0; i < encoded.size(); ++i) {
-      const int c = static_cast<int>(i % 3);
-      const double v = static_cast<double>(slope[c]) * grid.velocity[i] + offset[c];
+      const int c = static_cast<int>(i % 3), it = static_cast<int>(i / 3 / points),
+                point = static_cast<int>(i / 3 % points);
+      const double v = static_cast<double>(slope[c]) * grid.at(it, point / grid.ny, point % grid.ny, c) + offset[c];
       encoded[i] = static_cast<std::int16_t>(std::lround(std::clamp(v, int_min, int_max)));
     }
     out.write(reinterpret_cast<const char*>(encoded.data()), static_cast<std::streamsize>(2 * encoded.size()));

@@ -21,7 +21,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-
 /// The largest ρ = κ₂/κ₁ for which max over r of e^{−κ₁r} − e^{−κ₂r} (at r = ln ρ/(κ₂ − κ₁), where it is
 /// ρ^{−1/(ρ−1)} (1 − 1/ρ)) stays within `tolerance`. It grows with ρ: bisection.
 double coherence_ratio(double tolerance) {
@@ -282,10 +281,10 @@ WindGrid generate_kaimal(const KaimalTurbulence& r) {
         const double z = grid.bottom + ((p0 + b) / ny) * grid.dz;
         mean[b] = r.hub_speed * std::pow(z / r.hub_height, r.shear_exponent);
       }
-      // Time-major into the field (the batch's points side by side), not one strided series per point.
-      for (long t = 0; t < steps; ++t) {
-        float* field = grid.velocity.data() + 3 * (n * t + p0) + c;
-        for (int b = 0; b < count; ++b) field[3 * b] = static_cast<float>(mean[b] + out[b * steps + t]);
+      // Each point's series in its place: the field holds a point's planes side by side.
+      for (int b = 0; b < count; ++b) {
+        float* field = grid.velocity.data() + grid.index(0, (p0 + b) / ny, (p0 + b) % ny) + c;
+        for (long t = 0; t < steps; ++t) field[3 * t] = static_cast<float>(mean[b] + out[b * steps + t]);
       }
     }
   }

@@ -57,6 +57,11 @@ FullFieldWind::FullFieldWind(WindGrid grid, double heading_deg, std::string sour
   sin_ = d.y();
   half_width_ = 0.5 * g.width();
   top_ = g.bottom + g.height();
+  per_dy_ = 1.0 / g.dy;
+  per_dz_ = 1.0 / g.dz;
+  per_dt_ = 1.0 / g.dt;
+  planes_per_metre_ = 1.0 / (g.hub_speed * g.dt);
+  per_nt_ = 1.0 / g.nt;
 }
 
 Eigen::Vector3d FullFieldWind::velocity(double t, const Eigen::Vector3d& point) const {
@@ -72,43 +77,52 @@ Eigen::Vector3d FullFieldWind::velocity(double t, const Eigen::Vector3d& point) 
         "the wind grid's y = {:g} … {:g} m, z = {:g} … {:g} m; use a grid that covers the rotor's whole motion",
         source_, point.x(), point.y(), point.z(), t, y, z, -half_width_, half_width_, g.bottom, top_));
   }
-  const double sy = std::clamp((y + half_width_) / g.dy, 0.0, static_cast<double>(g.ny - 1));
-  const double sz = std::clamp((z - g.bottom) / g.dz, 0.0, static_cast<double>(g.nz - 1));
+  const double sy = std::clamp((y + half_width_) * per_dy_, 0.0, static_cast<double>(g.ny - 1));
+  const double sz = std::clamp((z - g.bottom) * per_dz_, 0.0, static_cast<double>(g.nz - 1));
   const int iy = std::min(static_cast<int>(sy), g.ny - 2), iz = std::min(static_cast<int>(sz), g.nz - 2);
   const double fy = sy - iy, fz = sz - iz;
 
-  // Taylor's frozen turbulence: the plane that passed x' = 0 at τ reaches x' at τ + x'/U.
+  // Taylor's frozen turbulence: the plane that passed x' = 0 at τ reaches x' at τ + x'/U. In planes:
+  // s = τ/dt.
   int it0, it1;
   double ft;
   if (g.periodic) {
-    const double s = (t - x / g.hub_speed) / g.dt;
-    const double wrapped = s - g.nt * std::floor(s / g.nt);
+    const double s = t * per_dt_ - x * planes_per_metre_;
+    const double wrapped = s - g.nt * std::floor(s * per_nt_);
     it0 = std::min(static_cast<int>(wrapped), g.nt - 1);
     ft = wrapped - it0;
     it1 = it0 + 1 == g.nt ? 0 : it0 + 1;
   } else {
-    const double tau = t + (half_width_ - x) / g.hub_speed, last = (g.nt - 1) * g.dt;
-    if (!(tau >= -1e-9 * g.dt && tau <= last * (1.0 + 1e-12) + 1e-9 * g.dt)) {
+    const double s = t * per_dt_ + (half_width_ - x) * planes_per_metre_, last = g.nt - 1;
+    if (!(s >= -1e-9 && s <= last * (1.0 + 1e-12) + 1e-9)) {
       throw meshes::InputError(fmt::format(
           "{}: the point ({:g}, {:g}, {:g}) m at t = {:g} s needs the wind file's plane of {:g} s, outside its 0 … "
           "{:g} s; use a longer (or periodic) wind file",
-          source_, point.x(), point.y(), point.z(), t, tau, last));
+          source_, point.x(), point.y(), point.z(), t, s * g.dt, last * g.dt));
     }
-    const double s = std::clamp(tau / g.dt, 0.0, static_cast<double>(g.nt - 1));
-    it0 = std::min(static_cast<int>(s), g.nt - 2);
-    ft = s - it0;
+    const double within = std::clamp(s, 0.0, last);
+    it0 = std::min(static_cast<int>(within), g.nt - 2);
+    ft = within - it0;
     it1 = it0 + 1;
   }
 
-  const double w00 = (1.0 - fy) * (1.0 - fz), w10 = fy * (1.0 - fz), w01 = (1.0 - fy) * fz, w11 = fy * fz;
-  double local[3];
-  for (int c = 0; c < 3; ++c) {
-    auto plane = [&](int it) {
-      return w00 * g.at(it, iz, iy, c) + w10 * g.at(it, iz, iy + 1, c) + w01 * g.at(it, iz + 1, iy, c) +
-             w11 * g.at(it, iz + 1, iy + 1, c);
-    };
-    local[c] = (1.0 - ft) * plane(it0) + ft * plane(it1);
+  // Each corner's two planes side by side (WindGrid's layout), its (u, v, w) at τ0 then at τ1; the
+  // corners a column and a row apart. The eight weighted samples summed as two triples: a loop the
+  // compiler vectorizes.
+  const float* const v0 = g.velocity.data() + g.index(it0, iz, iy);
+  const std::ptrdiff_t next_plane = 3 * (it1 - it0), next_column = 3 * static_cast<std::ptrdiff_t>(g.nt),
+                       next_row = next_column * g.ny;
+  const float* const corners[4] = {v0, v0 + next_column, v0 + next_row, v0 + next_row + next_column};
+  const double weights[4] = {(1.0 - fy) * (1.0 - fz), fy * (1.0 - fz), (1.0 - fy) * fz, fy * fz};
+  double sum[6] = {};  // (u, v, w) at τ0, then at τ1
+  for (int k = 0; k < 4; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      sum[c] += weights[k] * corners[k][c];
+      sum[3 + c] += weights[k] * corners[k][next_plane + c];
+    }
   }
+  double local[3];
+  for (int c = 0; c < 3; ++c) local[c] = (1.0 - ft) * sum[c] + ft * sum[3 + c];
   return {cos_ * local[0] - sin_ * local[1], sin_ * local[0] + cos_ * local[1], local[2]};
 }
 

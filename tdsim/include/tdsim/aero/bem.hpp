@@ -74,7 +74,8 @@ struct ResidualTerms {
   double residual = 0.0;
   double axial_induction = 0.0;
   double tangential_induction = 0.0;
-  double loss_factor = 1.0;  ///< F = F_tip F_hub
+  double loss_factor = 1.0;             ///< F = F_tip F_hub
+  double sin_phi = 0.0, cos_phi = 1.0;  ///< of the φ the terms are at (the solve reuses them at the root)
   PolarCoefficients coefficients;
 };
 
@@ -136,13 +137,16 @@ class BladeElementMomentum {
   struct Element {
     double distance = 0.0;  ///< from the rotor apex along the blade (m)
     double radius = 0.0;    ///< from the shaft axis (m)
+    /// Prandtl's f = scale/|sin φ| at the tip, (B/2)(R − r)/r, and at the hub, (B/2)(r − R_hub)/R_hub.
+    double tip_loss_scale = 0.0, hub_loss_scale = 0.0;
     double solidity = 0.0;  ///< B c / (2π r)
     double chord = 0.0;
     double twist = 0.0;
     std::size_t airfoil = 0;  ///< index into rotor_.airfoils (an index survives copies)
   };
-  ResidualTerms residual(const Element& e, double phi, double lambda_r, double reynolds, double pitch,
-                         std::size_t& polar_hint) const;
+  /// The residual at φ whose sine and cosine are s and c.
+  ResidualTerms residual(const Element& e, double phi, double s, double c, double lambda_r, double reynolds,
+                         double pitch, std::size_t& polar_hint) const;
 
   Rotor rotor_;
   BemOptions options_;

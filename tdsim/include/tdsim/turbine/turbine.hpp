@@ -101,6 +101,7 @@ class Turbine final : public Component {
   std::vector<BladeFrame> blades_;
   std::vector<aero::OyeDynamicStall> stall_;  ///< per airfoil, with dynamic stall
   std::vector<double> distance_, weight_;     ///< per node: from the apex along the blade; the trapezoid's span
+  double distance_sum_ = 0.0;                 ///< Σ distance_
   double step_ = 0.0;                         ///< s, the simulation's (the controller's communication interval)
   double initial_speed_ = 0.0, initial_pitch_ = 0.0;
 };

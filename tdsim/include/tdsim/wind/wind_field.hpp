@@ -43,7 +43,9 @@ class PowerLawWind final : public WindField {
 
 /// A full-field grid as TurbSim writes it, in the wind's axes (x' downwind, y' to the left looking
 /// downwind, z up): ny × nz points at y' = −width/2 + iy dy, z = bottom + iz dz, nt planes dt apart.
-/// The velocities are the full wind (mean profile and turbulence).
+/// The velocities are the full wind (mean profile and turbulence), stored point by point, each
+/// point's series in time: a lookup's two planes are then adjacent in memory, and a blade node that
+/// stays in a cell for a few planes reads the same cache lines (a .bts file is plane by plane).
 struct WindGrid {
   int ny = 0, nz = 0, nt = 0;
   double dy = 0.0, dz = 0.0, dt = 0.0;  ///< m, m, s
@@ -52,16 +54,13 @@ struct WindGrid {
   double bottom = 0.0;                  ///< z of the lowest row, m
   bool periodic = false;                ///< the plane after the last is the first (period nt dt)
   std::string description;
-  std::vector<float> velocity;  ///< m/s, velocity[((it · nz + iz) · ny + iy) · 3 + component]
+  std::vector<float> velocity;  ///< m/s, velocity[index(it, iz, iy) + component]
 
   double width() const { return (ny - 1) * dy; }
   double height() const { return (nz - 1) * dz; }
-  float& at(int it, int iz, int iy, int component) {
-    return velocity[((static_cast<std::size_t>(it) * nz + iz) * ny + iy) * 3 + component];
-  }
-  float at(int it, int iz, int iy, int component) const {
-    return velocity[((static_cast<std::size_t>(it) * nz + iz) * ny + iy) * 3 + component];
-  }
+  std::size_t index(int it, int iz, int iy) const { return ((static_cast<std::size_t>(iz) * ny + iy) * nt + it) * 3; }
+  float& at(int it, int iz, int iy, int component) { return velocity[index(it, iz, iy) + component]; }
+  float at(int it, int iz, int iy, int component) const { return velocity[index(it, iz, iy) + component]; }
 };
 
 /// A grid advected by Taylor's frozen turbulence at the hub speed U, turned by the heading: the point
@@ -84,6 +83,8 @@ class FullFieldWind final : public WindField {
   WindGrid grid_;
   std::string source_;
   double cos_, sin_, half_width_, top_;
+  // Reciprocals, so that a lookup multiplies: 1/dy, 1/dz, 1/dt, 1/(U dt) (planes per metre of x'), 1/nt.
+  double per_dy_, per_dz_, per_dt_, planes_per_metre_, per_nt_;
 };
 
 }  // namespace tdsim
