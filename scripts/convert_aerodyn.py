@@ -250,8 +250,10 @@ def main(argv):
             out.write("          polar:\n")
             for row in table["polar"]:
                 out.write("            - [" + ", ".join(fmt(v) for v in row) + "]\n")
-    out.write("# AeroDyn's tower influence (TwrPotent 1: baseline potential flow) and its tower table.\n")
-    out.write(f"aerodynamics: {{tower_potential: {'true' if int(ad['TwrPotent']) == 1 else 'false'}}}\n")
+    out.write("# AeroDyn's tower influence (TwrPotent 1: baseline potential flow) and its tower table. The BEM\n"
+              "# residual's tolerance: 1e-6 moves the loads by < 1e-4 (tdsim/src/turbine/README.md) and saves a\n"
+              "# residual per solve in the time domain.\n")
+    out.write(f"aerodynamics: {{tower_potential: {'true' if int(ad['TwrPotent']) == 1 else 'false'}, tolerance: 1e-6}}\n")
     out.write("tower:\n")
     out.write("  # elevation above the still water line (m), diameter (m), drag coefficient\n")
     out.write("  stations:\n")

@@ -908,8 +908,10 @@ rotor:
             - [170.0, -0.749, 0.0971, -0.3771]
             - [175.0, -0.374, 0.0334, -0.1879]
             - [180.0, 0.0, 0.0198, 0.0]
-# AeroDyn's tower influence (TwrPotent 1: baseline potential flow) and its tower table.
-aerodynamics: {tower_potential: true}
+# AeroDyn's tower influence (TwrPotent 1: baseline potential flow) and its tower table. The BEM
+# residual's tolerance: 1e-6 moves the loads by < 1e-4 (tdsim/src/turbine/README.md) and saves a
+# residual per solve in the time domain.
+aerodynamics: {tower_potential: true, tolerance: 1e-6}
 tower:
   # elevation above the still water line (m), diameter (m), drag coefficient
   stations:

@@ -261,8 +261,8 @@ namespace {
 /// examples/nrel5mw/turbine.yaml with `aerodynamics:` extended by `options` (YAML keys), in `dir`.
 std::filesystem::path turbine_with(const std::filesystem::path& dir, const std::string& options) {
   const auto path = dir / "turbine.yaml";
-  std::ofstream(path) << test::replaced(nrel5mw_text(), "aerodynamics: {tower_potential: true}",
-                                        "aerodynamics: {tower_potential: true, " + options + "}");
+  std::ofstream(path) << test::replaced(nrel5mw_text(), "aerodynamics: {tower_potential: true, tolerance: 1e-6}",
+                                        "aerodynamics: {tower_potential: true, tolerance: 1e-6, " + options + "}");
   return path;
 }
 
