@@ -138,5 +138,7 @@ class Structure {
 using shapefn::rotation_matrix;
 /// The left Jacobian J_l of a rotation vector: ω = J_l(φ) φ̇ in world axes.
 Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
+/// D J_l(φ)[u], its derivative along u (so that ω̇ = J_l φ̈ + D J_l(φ)[φ̇] φ̇).
+Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& rotation_vector, const Eigen::Vector3d& u);
 
 }  // namespace tdsim

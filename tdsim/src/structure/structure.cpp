@@ -158,17 +158,12 @@ Eigen::Vector3d Structure::position(int component, const Eigen::VectorXd& q, con
   return r + q.head<3>() + rotation_matrix(q.segment<3>(3)) * (in_platform - r);
 }
 
-namespace {
-
-/// D J_l(φ)[u], the derivative of the left Jacobian along u:
-/// c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (d₁ S + d₂ S²).
 Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& phi, const Eigen::Vector3d& u) {
+  // c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (d₁ S + d₂ S²).
   const auto c = left_jacobian_coefficients(phi.norm());
   const Eigen::Matrix3d s = shapefn::cross_matrix(phi), su = shapefn::cross_matrix(u);
   return c.c1 * su + c.c2 * (su * s + s * su) + phi.dot(u) * (c.d1 * s + c.d2 * s * s);
 }
-
-}  // namespace
 
 Structure::PointMotion Structure::point_motion(int component, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                                                const Eigen::Vector3d& x, bool with_bias, Jacobian& j) const {

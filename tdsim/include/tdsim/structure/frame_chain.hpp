@@ -1,0 +1,44 @@
+// Frames along a chain of joints (tdsim/src/structure/README.md, "Plan for the tree"): each frame is
+// its parent's moved by a local motion linear in the DOFs q — a translation, with an optional
+// quadratic shortening along one axis (an elastic member's foreshortening), and a rotation vector —
+// and carries, besides its pose, the 6 × n Jacobian of its origin's velocity and angular velocity and
+// their biases J̇ q̇, composed recursively. A point fixed in a frame gets its own. World axes unless
+// named; SI units (m, rad, m/s, rad/s, m/s², rad/s²).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tdsim/structure.hpp"
+
+namespace tdsim {
+
+/// A joint's motion in its parent's axes: the child's origin at offset + B q + ½ (qᵀ S q) shortening,
+/// its axes turned by the rotation vector A q.
+struct LocalMotion {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();           ///< m
+  Eigen::Matrix<double, 3, Eigen::Dynamic> translation;       ///< B (3 × n), m per unit of q
+  Eigen::Matrix<double, 3, Eigen::Dynamic> rotation;          ///< A (3 × n), rad per unit of q
+  Eigen::Vector3d shortening_axis = Eigen::Vector3d::Zero();  ///< unit, or zero for none
+  Eigen::MatrixXd shortening;                                 ///< S (n × n, symmetric), m per unit of q²
+};
+
+/// A frame's pose, its origin's velocity and its angular velocity as J v (rows 0–2 and 3–5), and
+/// their accelerations at q̈ = 0.
+struct FrameMotion {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Jacobian jacobian;
+  Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
+  /// The world frame for n DOFs: at rest, no Jacobian.
+  static FrameMotion world(int dofs);
+};
+
+/// The child of `parent` by `local` at (q, v).
+FrameMotion compose(const FrameMotion& parent, const LocalMotion& local, const Eigen::VectorXd& q,
+                    const Eigen::VectorXd& v);
+
+/// A point at `local` (m, the frame's axes) at velocities v: its position, its velocity's Jacobian
+/// (with the frame's angular velocity in rows 3–5) and its acceleration's bias.
+FrameMotion point_of(const FrameMotion& frame, const Eigen::Vector3d& local, const Eigen::VectorXd& v);
+
+}  // namespace tdsim
