@@ -3,7 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydro_database.cpp src/integrators.cpp
-                  src/model_config.cpp src/multibody.cpp src/simulation.cpp src/structure/structure.cpp src/structure/beam.cpp src/structure/frame_chain.cpp src/system.cpp
+                  src/model_config.cpp src/multibody.cpp src/simulation.cpp src/structure/structure.cpp src/structure/beam.cpp src/structure/frame_chain.cpp src/structure/turbine_structure.cpp src/system.cpp
                   src/waves/waves.cpp src/hydro/morison_drag.cpp src/hydro/wave_excitation.cpp
                   src/hydro/radiation/convolution.cpp src/hydro/radiation/memory.cpp src/hydro/radiation/nnls.cpp
                   src/hydro/radiation/passivity.cpp src/hydro/radiation/retardation.cpp

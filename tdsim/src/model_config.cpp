@@ -501,11 +501,35 @@ Wind parse_wind(const ConfigNode& node) {
 }
 
 TurbineConfig parse_turbine(const ConfigNode& node) {
-  node.allow_only(
-      {"file", "controller", "nacelle_yaw_deg", "initial_rotor_speed_rpm", "initial_pitch_deg", "induction"});
+  node.allow_only({"file", "tower", "controller", "nacelle_yaw_deg", "initial_rotor_speed_rpm", "initial_pitch_deg",
+                   "induction", "dofs", "tower_mode_shapes"});
   TurbineConfig t;
   t.where = node.where();
-  t.definition = std::make_shared<const TurbineDefinition>(read_turbine_file(node.path("file")));
+  t.definition = std::make_shared<const TurbineDefinition>(
+      read_turbine_file(node.path("file"), node.has("tower") ? std::optional(node.path("tower")) : std::nullopt));
+  if (const auto dofs = node.optional_child("dofs")) {
+    t.dofs.clear();
+    for (std::size_t i = 0; i < dofs->size(); ++i) {
+      const auto name = dofs->element(i).as_string();
+      if (std::find(kTurbineDofs.begin(), kTurbineDofs.end(), name) == kTurbineDofs.end()) {
+        const bool blade = name.starts_with("FlapDOF") || name.starts_with("EdgeDOF");
+        dofs->element(i).fail(
+            fmt::format("{} (expected some of: {})",
+                        blade ? fmt::format("'{}' is a blade DOF, and the blades are rigid in tdsim so far", name)
+                              : fmt::format("unknown turbine DOF '{}'", name),
+                        fmt::join(kTurbineDofs, ", ")));
+      }
+      if (std::find(t.dofs.begin(), t.dofs.end(), name) != t.dofs.end()) {
+        dofs->element(i).fail(fmt::format("the DOF '{}' is listed twice", name));
+      }
+      t.dofs.push_back(name);
+    }
+  }
+  const auto shapes = node.string_or("tower_mode_shapes", "beam");
+  if (shapes != "beam" && shapes != "elastodyn") {
+    node.child("tower_mode_shapes").fail(fmt::format("unknown mode shapes '{}' (expected beam or elastodyn)", shapes));
+  }
+  t.elastodyn_tower_shapes = shapes == "elastodyn";
   t.baseline = t.definition->controller;
   if (const auto c = node.optional_child("controller")) {
     if (c->is_map()) {
@@ -562,7 +586,18 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
   }
   if (const auto w = root.optional_child("waves")) m.waves = parse_waves(*w);
   if (const auto w = root.optional_child("wind")) m.wind = parse_wind(*w);
-  if (const auto t = root.optional_child("turbine")) m.turbine = parse_turbine(*t);
+  if (const auto t = root.optional_child("turbine")) {
+    m.turbine = parse_turbine(*t);
+    const bool flexible_tower = std::any_of(m.turbine.dofs.begin(), m.turbine.dofs.end(),
+                                            [](const std::string& d) { return d.starts_with("Tw"); });
+    const auto tower =
+        std::find_if(m.attachments.begin(), m.attachments.end(), [](const Attachment& a) { return a.name == "tower"; });
+    if (flexible_tower && tower != m.attachments.end()) {
+      t->child("dofs").fail(
+          "the flexible tower carries its own distributed mass (the turbine file's tower.structure): remove the "
+          "attachment 'tower'");
+    }
+  }
   if (m.wind.type != Wind::Type::Still && !m.turbine.definition)
     root.child("wind").fail("wind needs a turbine to act on (turbine: {file: ...})");
   m.simulation = parse_simulation(root.child("simulation"));

@@ -12,6 +12,7 @@
 #include "meshes/error.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "tdsim/multibody.hpp"
+#include "tdsim/structure/turbine_structure.hpp"
 #include "tdsim/turbine/turbine.hpp"
 
 namespace tdsim {
@@ -110,23 +111,11 @@ void name_generalized_modes(HydroDatabase& db, const std::vector<std::string>& n
 
 }  // namespace
 
-namespace {
-
-std::vector<Attachment> all_attachments(const ModelConfig& config) {
-  std::vector<Attachment> out = config.attachments;
-  if (config.turbine.definition) {
-    const auto nacelle = turbine_attachments(config.turbine);
-    out.insert(out.end(), nacelle.begin(), nacelle.end());
-  }
-  return out;
-}
-
-}  // namespace
-
 System::System(const ModelConfig& config)
     : config_(config),
-      structure_(config.substructure, all_attachments(config), config.flexible_modes, config.gravity,
-                 config.turbine.definition ? turbine_hinged_bodies(config.turbine) : std::vector<HingedBody>{}) {
+      structure_(
+          config.substructure, config.attachments, config.flexible_modes, config.gravity,
+          config.turbine.definition ? turbine_superstructure(config.turbine, config.gravity) : Superstructure{}) {
   const int n = structure_.dof_count();
   const int nh = structure_.hydro_dof_count();  // the database's DOFs; the turbine's are dry
   // The waves first: a run whose wave samples would not fit is refused before the database is read,
@@ -249,9 +238,12 @@ void System::note_table_range() {
   const Eigen::EigenSolver<Eigen::MatrixXd> modes(m.mass.partialPivLu().solve(m.stiffness), true);
   double slowest = std::numeric_limits<double>::infinity();
   int dof = 0;
+  // A mode without restoring stiffness (a free generator's azimuth) is no oscillation: as eig, below
+  // 1e-8 of the largest eigenvalue.
+  const double largest = modes.eigenvalues().real().cwiseAbs().maxCoeff();
   for (Eigen::Index k = 0; k < modes.eigenvalues().size(); ++k) {
     const double lambda = modes.eigenvalues()(k).real();
-    if (lambda <= 0.0 || std::sqrt(lambda) >= slowest) continue;
+    if (lambda <= 1e-8 * largest || std::sqrt(lambda) >= slowest) continue;
     slowest = std::sqrt(lambda);
     modes.eigenvectors().col(k).cwiseAbs().maxCoeff(&dof);
   }

@@ -1,7 +1,7 @@
 foreach(topic hydro_database radiation structure waves system cli multibody analysis nnls morison_drag power_take_off
               linear_terms hydro_components catenary catenary_mooring mooring_file lumped_mooring wind bem
               dynamic_stall dynamic_inflow
-              aerodyn_files baseline_controller discon_controller turbine beam frame_chain)
+              aerodyn_files baseline_controller discon_controller turbine beam frame_chain turbine_structure)
   project_test(test_tdsim_${topic} test_${topic}.cpp)
   target_link_libraries(test_tdsim_${topic} PRIVATE tdsim fmt::fmt)
   target_include_directories(test_tdsim_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)

@@ -251,17 +251,29 @@ TEST(Structure, FlexibleModesAreABlockBesideTheTree) {
 TEST(Structure, SpinningRotorOnAHingeGivesTheGyroscopicMoment) {
   const auto s = windwec("pitching");
   const double polar = 3.9e7, transverse = 2.0e7, gear = 97.0, generator = 534.116;
-  tdsim::HingedBody rotor{
-      .name = "rotor", .dof = "GenDOF", .point = {-5.0, 0.0, 90.0}, .axis = {1.0, 0.0, 0.0}, .ratio = 1.0, .mass = {}};
-  rotor.mass.mass = 110000.0;
-  rotor.mass.cog = rotor.point;
-  rotor.mass.inertia = Eigen::Vector3d(polar, transverse, transverse).asDiagonal();
-  tdsim::HingedBody gen = rotor;
-  gen.name = "generator";
-  gen.ratio = gear;
-  gen.mass.mass = 0.0;
-  gen.mass.inertia = Eigen::Vector3d(generator, 0.0, 0.0).asDiagonal();
-  const tdsim::Structure structure(s, {rna()}, {}, {}, {rotor, gen});
+  // The rotor and the generator as carried frames on the shaft's hinge (x), the generator geared.
+  const Eigen::Vector3d hinge(-5.0, 0.0, 90.0), shaft = Eigen::Vector3d::UnitX();
+  tdsim::Superstructure carried;
+  carried.dofs = {"GenDOF"};
+  carried.rotation = {true};
+  for (const double ratio : {1.0, gear}) {
+    tdsim::CarriedFrame f;
+    f.name = ratio == 1.0 ? "rotor" : "generator";
+    f.offset = hinge;
+    f.translation = Eigen::Vector3d::Zero();
+    f.rotation = ratio * shaft;
+    carried.frames.push_back(f);
+  }
+  meshes::MassProperties rotor;
+  rotor.mass = 110000.0;
+  rotor.cog = hinge;
+  rotor.inertia = Eigen::Vector3d(polar, transverse, transverse).asDiagonal();
+  meshes::MassProperties gen;
+  gen.mass = 0.0;
+  gen.cog = hinge;
+  gen.inertia = Eigen::Vector3d(generator, 0.0, 0.0).asDiagonal();
+  carried.bodies = {{"rotor", 0, rotor}, {"generator", 1, gen}};
+  const tdsim::Structure structure(s, {rna()}, {}, {}, carried);
   ASSERT_EQ(structure.dof_count(), 8);
   EXPECT_EQ(structure.dof_names().back(), "GenDOF");
   EXPECT_EQ(structure.hydro_dof_count(), 7);
@@ -272,7 +284,7 @@ TEST(Structure, SpinningRotorOnAHingeGivesTheGyroscopicMoment) {
   v[4] = pitch_rate;
   Eigen::MatrixXd m;
   Eigen::VectorXd f;
-  tdsim::Structure no_gravity(s, {rna()}, {}, 0.0, {rotor, gen});
+  tdsim::Structure no_gravity(s, {rna()}, {}, 0.0, carried);
   no_gravity.dynamics(q, v, m, f);
   EXPECT_NEAR(m(dof, dof), polar + gear * gear * generator, 1e-6 * polar);
   EXPECT_NEAR(f[5], (polar + gear * generator) * spin * pitch_rate, 1e-9 * polar);
@@ -286,9 +298,8 @@ TEST(Structure, SpinningRotorOnAHingeGivesTheGyroscopicMoment) {
       (no_gravity.kinetic_energy(q + h * v, v + h * a) - no_gravity.kinetic_energy(q - h * v, v - h * a)) / (2 * h);
   EXPECT_NEAR(dkinetic, 0.0, 1e-7 * no_gravity.kinetic_energy(q, v));
   // The rotor's points turn about the shaft through the hinge point.
-  const Eigen::Vector3d tip = rotor.point + Eigen::Vector3d(0.0, 0.0, 60.0);
+  const Eigen::Vector3d tip = hinge + Eigen::Vector3d(0.0, 0.0, 60.0);
   Eigen::VectorXd turned = Eigen::VectorXd::Zero(8);
   turned[dof] = 0.5 * std::numbers::pi;
-  EXPECT_TRUE(
-      structure.position(s.components.size(), turned, tip).isApprox(rotor.point + Eigen::Vector3d(0, -60, 0), 1e-12));
+  EXPECT_TRUE(structure.carried_position(0, turned, tip).isApprox(hinge + Eigen::Vector3d(0, -60, 0), 1e-12));
 }

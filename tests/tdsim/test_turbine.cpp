@@ -412,6 +412,23 @@ TEST(Turbine, BadInputIsOneSentence) {
   EXPECT_NE(message(fmt::format("turbine: {{file: {}, controller: {{discon: libnothere.so}}}}\n", turbine))
                 .find("libnothere.so"),
             std::string::npos);
+  // The turbine's DOFs: ElastoDyn's names that tdsim has, each once; the flexible tower's own mass
+  // beside a rigid "tower" attachment; a locked generator under a turning rotor.
+  const auto dofs = [&](const std::string& list) {
+    return message(fmt::format("turbine: {{file: {}, dofs: [{}]}}\n", turbine, list));
+  };
+  EXPECT_NE(dofs("TwFADOF3").find("unknown turbine DOF 'TwFADOF3' (expected some of: TwFADOF1"), std::string::npos)
+      << dofs("TwFADOF3");
+  EXPECT_NE(dofs("GenDOF, FlapDOF1_1").find("'FlapDOF1_1' is a blade DOF, and the blades are rigid in tdsim so far"),
+            std::string::npos);
+  EXPECT_NE(dofs("GenDOF, GenDOF").find("the DOF 'GenDOF' is listed twice"), std::string::npos);
+  EXPECT_NE(dofs("TwFADOF1, GenDOF").find("remove the attachment 'tower'"), std::string::npos);
+  EXPECT_NE(message(fmt::format("turbine: {{file: {}, dofs: [TwFADOF1], tower_mode_shapes: bmodes}}\n", turbine))
+                .find("unknown mode shapes 'bmodes' (expected beam or elastodyn)"),
+            std::string::npos);
+  EXPECT_NE(message(fmt::format("turbine: {{file: {}, dofs: [YawDOF]}}\nwind: {{type: steady, speed: 11}}\n", turbine))
+                .find("without GenDOF the generator is locked"),
+            std::string::npos);
 }
 
 // The structure sections of the turbine file (ElastoDyn's tower and blade data, converted): a bad

@@ -5,11 +5,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "meshes/substructure.hpp"
@@ -139,6 +141,12 @@ struct Wind {
 };
 
 /// A wind turbine on the platform (tdsim/turbine/turbine.hpp): its definition and how the model uses it.
+/// The turbine's DOFs tdsim has, by ElastoDyn's names and in its order: the tower's first and second
+/// fore-aft and side-side modes (m at the tower top), the nacelle's yaw, the generator's azimuth and
+/// the drivetrain's torsion (rad, on the low-speed shaft).
+inline constexpr std::array<std::string_view, 7> kTurbineDofs = {"TwFADOF1", "TwSSDOF1", "TwFADOF2", "TwSSDOF2",
+                                                                 "YawDOF",   "GenDOF",   "DrTrDOF"};
+
 struct TurbineConfig {
   std::shared_ptr<const TurbineDefinition> definition;  ///< empty: no turbine
   enum class Control { Baseline, Oc3Hywind, Discon } control = Control::Baseline;
@@ -148,6 +156,11 @@ struct TurbineConfig {
   std::optional<double> initial_rotor_speed;  ///< rad/s (default: the steady state at the hub's wind)
   std::optional<double> initial_pitch;        ///< rad (idem)
   bool induction_every_stage = false;         ///< solve the BEM at every stage, not once per step
+  /// The turbine's DOFs that move, by ElastoDyn's names (tdsim/turbine/turbine_structure.hpp); the
+  /// others are held at 0 (GenDOF off: the generator locked).
+  std::vector<std::string> dofs{"GenDOF"};
+  /// The tower's mode shapes: its own beam modes (false) or the file's ElastoDyn polynomials.
+  bool elastodyn_tower_shapes = false;
   std::string where;
 };
 

@@ -8,9 +8,10 @@
 //   M(q) q̈ = Q − Σ_b J_bᵀ [m_b J̇_b,v q̇ ; I_b J̇_b,ω q̇ + ω_b × I_b ω_b] + Q_gravity,  M = Σ J_bᵀ diag(m, I) J_b,
 // which holds the gyroscopic and centripetal terms. Flexible modes (structure.flexible_modes: a hull's
 // deformations, not joints) follow the joints as DOFs of their own: modal mass, stiffness and damping,
-// no rigid-body kinematics (zero columns in every J_b), so M = [tree 0; 0 M_f]. The turbine's bodies
-// on hinges of their own (the rotor on its shaft, the generator geared to it) are bodies of the same
-// tree, carried by the platform, with their DOFs last: they have no hydrodynamics. SI units.
+// no rigid-body kinematics (zero columns in every J_b), so M = [tree 0; 0 M_f]. The superstructure
+// (the turbine: its flexible tower, nacelle yaw, shaft and drivetrain) is a chain of frames carried
+// by the platform (frame_chain.hpp), its bodies in the same sums, its DOFs last: it has no
+// hydrodynamics. SI units.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,23 +22,43 @@
 #include "meshes/substructure.hpp"
 #include "shapefn/kinematics.hpp"
 #include "tdsim/model_config.hpp"
+#include "tdsim/structure/frame_chain.hpp"
 
 namespace tdsim {
 
-using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< rows: velocity of a point (3), angular velocity (3)
-
 using shapefn::rigid_dof_names;
 
-/// A rigid body carried by the platform on a hinge of its own: it turns by ratio × q[dof] about `axis`
-/// through `point` (platform axes, at rest). Bodies may share a DOF (a rotor and the generator geared
-/// to it, ratio the gearbox's).
-struct HingedBody {
+/// A frame of the superstructure the platform carries (the turbine's tower stations, tower top,
+/// nacelle, shaft): its parent's moved by a local motion linear in the superstructure's DOFs
+/// (frame_chain.hpp's LocalMotion). Everything at rest is in platform axes, where every carried
+/// frame's axes are the platform's, so an axis or a mode's direction is a vector there.
+struct CarriedFrame {
   std::string name;
-  std::string dof;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< m
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit
-  double ratio = 1.0;
-  meshes::MassProperties mass;  ///< at q[dof] = 0; inertia about its cog, global axes
+  int parent = -1;                                       ///< an earlier frame, or −1: the platform
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();      ///< from the parent's origin (the platform's axes' origin), m
+  Eigen::Matrix<double, 3, Eigen::Dynamic> translation;  ///< 3 × the superstructure's DOFs, m per unit
+  Eigen::Matrix<double, 3, Eigen::Dynamic> rotation;     ///< rotation vector, rad per unit
+  Eigen::Vector3d shortening_axis = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd shortening;  ///< empty, or DOFs × DOFs: ½ qᵀ S q along the axis (an elastic member's foreshortening)
+};
+
+/// A rigid body (a point mass when its inertia is zero) moving with a carried frame.
+struct CarriedBody {
+  std::string name;
+  int frame = 0;
+  meshes::MassProperties mass;  ///< cog in platform axes at rest; inertia about it, platform axes
+};
+
+/// What the platform carries beyond the substructure (no hydrodynamics): its DOFs, after the
+/// substructure's, with their own springs and dampers, its frames and its bodies.
+struct Superstructure {
+  std::vector<std::string> dofs;
+  std::vector<bool> rotation;          ///< per DOF: an angle (rad) or a length (m)
+  Eigen::MatrixXd stiffness, damping;  ///< DOFs × DOFs (N/m, N m/rad; N s/m, N m s/rad), or empty
+  std::vector<CarriedFrame> frames;
+  std::vector<CarriedBody> bodies;
+  /// The index of the frame named `name`, or −1.
+  int frame_index(const std::string& name) const;
 };
 
 class Structure {
@@ -45,12 +66,11 @@ class Structure {
   /// InputError unless every WEC and the platform's body have mass (shapefn::require_body_masses)
   /// and every DOF name is unique. `gravity` (m/s²) is the environment's (default: the water's).
   Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments,
-            const FlexibleModes& flexible = {}, std::optional<double> gravity = {},
-            const std::vector<HingedBody>& hinged = {});
+            const FlexibleModes& flexible = {}, std::optional<double> gravity = {}, const Superstructure& carried = {});
   double gravity() const { return gravity_; }
 
   int dof_count() const { return n_; }
-  /// surge … yaw, the joints' modes (shapefn's names), the flexible modes, the hinged bodies' DOFs.
+  /// surge … yaw, the joints' modes (shapefn's names), the flexible modes, the superstructure's DOFs.
   const std::vector<std::string>& dof_names() const { return dof_names_; }
   bool dof_is_rotation(int dof) const;
   /// Index of a DOF by name; an unknown one is an InputError at `where`.
@@ -64,13 +84,14 @@ class Structure {
   std::vector<Wec> wecs() const;
   /// The first flexible mode's DOF index (hydro_dof_count() when there are none).
   int first_flexible_dof() const { return hydro_dofs_ - static_cast<int>(flexible_.names.size()); }
-  /// The DOFs the hydrodynamic database covers: the rigid, joint and flexible ones; the hinged
-  /// bodies' follow.
+  /// The DOFs the hydrodynamic database covers: the rigid, joint and flexible ones; the
+  /// superstructure's follow.
   int hydro_dof_count() const { return hydro_dofs_; }
-  /// The hinged bodies, in input order; body k is the component substructure().components.size() + k
-  /// for position, jacobian and Loads::add_point_force.
-  const std::vector<HingedBody>& hinged_bodies() const { return hinged_; }
-  int hinged_component(int k) const { return static_cast<int>(substructure_.components.size()) + k; }
+  const Superstructure& superstructure() const { return carried_; }
+  /// The motion of the carried frame `frame` at (q, v): pose, Jacobian and J̇ q̇ of its origin.
+  FrameMotion carried_motion(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// Where the point at `rest` (platform axes) of the carried frame `frame` is at q.
+  Eigen::Vector3d carried_position(int frame, const Eigen::VectorXd& q, const Eigen::Vector3d& rest) const;
   const std::vector<shapefn::GeneralizedMode>& modes() const { return modes_; }
   const meshes::Substructure& substructure() const { return substructure_; }
 
@@ -92,10 +113,11 @@ class Structure {
   Eigen::VectorXd gravity_force(const Eigen::VectorXd& q) const;
   Eigen::MatrixXd gravity_stiffness(const Eigen::VectorXd& q) const;
   double kinetic_energy(const Eigen::VectorXd& q, const Eigen::VectorXd& velocity) const;
-  /// The flexible modes' stiffness and damping on all DOFs (zero outside their block).
+  /// The flexible modes' and the superstructure's stiffness and damping on all DOFs (zero outside
+  /// their blocks).
   Eigen::MatrixXd modal_stiffness() const;
   Eigen::MatrixXd modal_damping() const;
-  double potential_energy(const Eigen::VectorXd& q) const;  ///< of gravity and the modal stiffness, J
+  double potential_energy(const Eigen::VectorXd& q) const;  ///< of gravity and the modal and superstructure springs, J
   double total_mass() const;
 
  private:
@@ -123,22 +145,23 @@ class Structure {
     int component;  ///< the component whose motion it follows (0: platform)
     meshes::MassProperties mass;
   };
+  /// Every carried frame's motion at (q, v) into `out` (sized to the frames).
+  void carried_motions(const Eigen::VectorXd& q, const Eigen::VectorXd& v, std::vector<FrameMotion>& out) const;
+  FrameMotion platform_frame(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   meshes::Substructure substructure_;
   std::vector<shapefn::GeneralizedMode> modes_;
   std::vector<Body> bodies_;
   FlexibleModes flexible_;
   double gravity_;
-  std::vector<HingedBody> hinged_;
-  std::vector<std::vector<JointAxis>> joint_axes_;  ///< per component (the substructure's, then the hinged bodies)
+  Superstructure carried_;
+  std::vector<LocalMotion> carried_motions_;        ///< per carried frame, on all DOFs
+  std::vector<Eigen::Vector3d> carried_origins_;    ///< per carried frame, at rest, platform axes
+  std::vector<std::vector<JointAxis>> joint_axes_;  ///< per component
   std::vector<Eigen::Vector3d> joint_points_;       ///< per component, platform axes at rest
   std::vector<std::string> dof_names_;
   int n_ = 0, hydro_dofs_ = 0;
 };
 
 using shapefn::rotation_matrix;
-/// The left Jacobian J_l of a rotation vector: ω = J_l(φ) φ̇ in world axes.
-Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
-/// D J_l(φ)[u], its derivative along u (so that ω̇ = J_l φ̈ + D J_l(φ)[φ̇] φ̇).
-Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& rotation_vector, const Eigen::Vector3d& u);
 
 }  // namespace tdsim

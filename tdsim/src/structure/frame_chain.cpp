@@ -2,10 +2,44 @@
 #include "tdsim/structure/frame_chain.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "shapefn/kinematics.hpp"
 
 namespace tdsim {
+
+namespace {
+
+/// Of J_l(φ) = I + c₁(a) S + c₂(a) S², a = |φ|, S = [φ]×: c₁ = (1 − cos a)/a², c₂ = (a − sin a)/a³
+/// and d₁,₂ = c₁,₂'(a)/a; series below 2e-2 rad, where the closed forms lose digits to cancellation.
+struct LeftJacobianCoefficients {
+  double c1, c2, d1, d2;
+};
+LeftJacobianCoefficients left_jacobian_coefficients(double a) {
+  const double a2 = a * a;
+  if (a < 2e-2) {
+    return {0.5 - a2 / 24.0 + a2 * a2 / 720.0, 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0,
+            -1.0 / 12.0 + a2 / 180.0 - a2 * a2 / 6720.0, -1.0 / 60.0 + a2 / 1260.0 - a2 * a2 / 60480.0};
+  }
+  const double cos_a = std::cos(a), sin_a = std::sin(a);
+  return {(1.0 - cos_a) / a2, (a - sin_a) / (a2 * a), sin_a / (a2 * a) - 2.0 * (1.0 - cos_a) / (a2 * a2),
+          (1.0 - cos_a) / (a2 * a2) - 3.0 * (a - sin_a) / (a2 * a2 * a)};
+}
+
+}  // namespace
+
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
+  const auto c = left_jacobian_coefficients(phi.norm());
+  const Eigen::Matrix3d s = shapefn::cross_matrix(phi);
+  return Eigen::Matrix3d::Identity() + c.c1 * s + c.c2 * s * s;
+}
+
+Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& phi, const Eigen::Vector3d& u) {
+  // c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (d₁ S + d₂ S²).
+  const auto c = left_jacobian_coefficients(phi.norm());
+  const Eigen::Matrix3d s = shapefn::cross_matrix(phi), su = shapefn::cross_matrix(u);
+  return c.c1 * su + c.c2 * (su * s + s * su) + phi.dot(u) * (c.d1 * s + c.d2 * s * s);
+}
 
 FrameMotion FrameMotion::world(int dofs) {
   FrameMotion f;

@@ -11,40 +11,20 @@
 
 namespace tdsim {
 
-namespace {
-
-/// Of J_l(φ) = I + c₁(a) S + c₂(a) S², a = |φ|, S = [φ]×: c₁ = (1 − cos a)/a², c₂ = (a − sin a)/a³
-/// and d₁,₂ = c₁,₂'(a)/a; series below 2e-2 rad, where the closed forms lose digits to cancellation.
-struct LeftJacobianCoefficients {
-  double c1, c2, d1, d2;
-};
-LeftJacobianCoefficients left_jacobian_coefficients(double a) {
-  const double a2 = a * a;
-  if (a < 2e-2) {
-    return {0.5 - a2 / 24.0 + a2 * a2 / 720.0, 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0,
-            -1.0 / 12.0 + a2 / 180.0 - a2 * a2 / 6720.0, -1.0 / 60.0 + a2 / 1260.0 - a2 * a2 / 60480.0};
+int Superstructure::frame_index(const std::string& name) const {
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    if (frames[k].name == name) return static_cast<int>(k);
   }
-  const double cos_a = std::cos(a), sin_a = std::sin(a);
-  return {(1.0 - cos_a) / a2, (a - sin_a) / (a2 * a), sin_a / (a2 * a) - 2.0 * (1.0 - cos_a) / (a2 * a2),
-          (1.0 - cos_a) / (a2 * a2) - 3.0 * (a - sin_a) / (a2 * a2 * a)};
-}
-
-}  // namespace
-
-Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& phi) {
-  const auto c = left_jacobian_coefficients(phi.norm());
-  const Eigen::Matrix3d s = shapefn::cross_matrix(phi);
-  return Eigen::Matrix3d::Identity() + c.c1 * s + c.c2 * s * s;
+  return -1;
 }
 
 Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments,
-                     const FlexibleModes& flexible, std::optional<double> gravity,
-                     const std::vector<HingedBody>& hinged)
+                     const FlexibleModes& flexible, std::optional<double> gravity, const Superstructure& carried)
     : substructure_(substructure),
       modes_(shapefn::joint_modes(substructure)),
       flexible_(flexible),
       gravity_(gravity.value_or(substructure.water.gravity)),
-      hinged_(hinged) {
+      carried_(carried) {
   hydro_dofs_ = 6 + static_cast<int>(modes_.size() + flexible.names.size());
   shapefn::require_body_masses(substructure);
   dof_names_.assign(rigid_dof_names.begin(), rigid_dof_names.end());
@@ -56,8 +36,16 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
     }
     dof_names_.push_back(name);
   }
+  for (const auto& name : carried.dofs) {
+    if (std::find(dof_names_.begin(), dof_names_.end(), name) != dof_names_.end()) {
+      throw meshes::InputError(fmt::format("the superstructure's DOF '{}' has the name of another DOF ({})", name,
+                                           fmt::join(dof_names_, ", ")));
+    }
+    dof_names_.push_back(name);
+  }
+  n_ = static_cast<int>(dof_names_.size());
   const auto components = static_cast<int>(substructure.components.size());
-  joint_axes_.resize(std::size_t(components) + hinged.size());
+  joint_axes_.resize(std::size_t(components));
   joint_points_.assign(joint_axes_.size(), Eigen::Vector3d::Zero());
   for (int k = static_cast<int>(modes_.size()) - 1; k >= 0; --k) {  // the joint point: its first mode's
     const auto& m = modes_[std::size_t(k)];
@@ -65,23 +53,36 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
                                                  {m.kind, m.axis, 6 + k, 1.0});
     joint_points_[std::size_t(m.component)] = m.point;
   }
-  for (std::size_t k = 0; k < hinged.size(); ++k) {
-    const auto& h = hinged[k];
-    if (!(h.axis.norm() > 0.0) || !(h.mass.mass >= 0.0)) {
-      throw meshes::InputError(
-          fmt::format("the hinged body '{}' needs a non-zero axis and a mass of zero or more", h.name));
-    }
-    auto dof = std::find(dof_names_.begin(), dof_names_.end(), h.dof);
-    if (dof != dof_names_.end() && dof - dof_names_.begin() < hydro_dofs_) {
-      throw meshes::InputError(
-          fmt::format("the hinged body '{}' has the DOF name '{}' of the substructure", h.name, h.dof));
-    }
-    if (dof == dof_names_.end()) dof = dof_names_.insert(dof_names_.end(), h.dof);
-    joint_axes_[std::size_t(components) + k] = {
-        {shapefn::ModeKind::Rotation, h.axis.normalized(), static_cast<int>(dof - dof_names_.begin()), h.ratio}};
-    joint_points_[std::size_t(components) + k] = h.point;
+  // The carried frames' motions on all DOFs: the superstructure's columns last.
+  const auto nc = static_cast<Eigen::Index>(carried.dofs.size());
+  const auto sized = [&](const auto& m, Eigen::Index rows) {
+    return m.size() == 0 || (m.rows() == rows && m.cols() == nc);
+  };
+  if (carried.rotation.size() != carried.dofs.size() || !sized(carried.stiffness, nc) || !sized(carried.damping, nc)) {
+    throw meshes::InputError("the superstructure's DOF kinds, stiffness and damping must cover its DOFs");
   }
-  n_ = static_cast<int>(dof_names_.size());
+  for (std::size_t k = 0; k < carried.frames.size(); ++k) {
+    const auto& f = carried.frames[k];
+    if (f.parent < -1 || f.parent >= static_cast<int>(k) || !sized(f.translation, 3) || !sized(f.rotation, 3) ||
+        !(f.shortening.size() == 0 || (f.shortening.rows() == nc && f.shortening.cols() == nc))) {
+      throw meshes::InputError(fmt::format(
+          "the carried frame '{}' needs an earlier parent and a motion on the superstructure's {} DOFs", f.name, nc));
+    }
+    LocalMotion m;
+    m.offset = f.offset;
+    m.translation = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n_);
+    m.rotation = m.translation;
+    if (f.translation.size() > 0) m.translation.rightCols(nc) = f.translation;
+    if (f.rotation.size() > 0) m.rotation.rightCols(nc) = f.rotation;
+    if (f.shortening.size() > 0) {
+      m.shortening_axis = f.shortening_axis;
+      m.shortening = Eigen::MatrixXd::Zero(n_, n_);
+      m.shortening.bottomRightCorner(nc, nc) = f.shortening;
+    }
+    carried_motions_.push_back(std::move(m));
+    carried_origins_.push_back((f.parent < 0 ? Eigen::Vector3d::Zero() : carried_origins_[std::size_t(f.parent)]) +
+                               f.offset);
+  }
   // The components without a joint and the attachments move with the platform: one rigid body with
   // it (fewer Jacobians per step); every WEC is a body of its own.
   Body platform{substructure.components.front().name, 0, {}};
@@ -96,14 +97,16 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
   }
   for (const auto& a : attachments) platform.mass = meshes::combined(platform.mass, a.mass);
   bodies_.insert(bodies_.begin(), platform);
-  for (std::size_t k = 0; k < hinged.size(); ++k) {
-    bodies_.push_back({hinged[k].name, components + static_cast<int>(k), hinged[k].mass});
+  for (const auto& b : carried.bodies) {
+    if (b.frame < 0 || b.frame >= static_cast<int>(carried.frames.size()) || !(b.mass.mass >= 0.0)) {
+      throw meshes::InputError(fmt::format("the carried body '{}' needs a frame and a mass of zero or more", b.name));
+    }
   }
 }
 
 bool Structure::dof_is_rotation(int dof) const {
   if (dof < 6) return dof >= 3;
-  if (dof >= hydro_dofs_) return true;
+  if (dof >= hydro_dofs_) return carried_.rotation[std::size_t(dof - hydro_dofs_)];
   if (dof >= first_flexible_dof()) return false;
   return modes_[static_cast<std::size_t>(dof - 6)].kind == shapefn::ModeKind::Rotation;
 }
@@ -131,6 +134,7 @@ Eigen::MatrixXd Structure::modal_stiffness() const {
   Eigen::MatrixXd k = Eigen::MatrixXd::Zero(n_, n_);
   const auto f = flexible_.stiffness.rows();
   k.block(first_flexible_dof(), first_flexible_dof(), f, f) = flexible_.stiffness;
+  if (const auto c = carried_.stiffness.rows(); c > 0) k.block(hydro_dofs_, hydro_dofs_, c, c) = carried_.stiffness;
   return k;
 }
 
@@ -138,7 +142,42 @@ Eigen::MatrixXd Structure::modal_damping() const {
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n_, n_);
   const auto f = flexible_.damping.rows();
   d.block(first_flexible_dof(), first_flexible_dof(), f, f) = flexible_.damping;
+  if (const auto c = carried_.damping.rows(); c > 0) d.block(hydro_dofs_, hydro_dofs_, c, c) = carried_.damping;
   return d;
+}
+
+FrameMotion Structure::platform_frame(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  // The platform's axes' origin (the point at rest at 0) as the root of the carried frames.
+  FrameMotion root;
+  const PointMotion pm = point_motion(0, q, v, Eigen::Vector3d::Zero(), true, root.jacobian);
+  root.rotation = pm.rotation;
+  root.origin = position(0, q, Eigen::Vector3d::Zero());
+  root.bias = pm.bias;
+  return root;
+}
+
+void Structure::carried_motions(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                std::vector<FrameMotion>& out) const {
+  out.resize(carried_motions_.size());
+  if (out.empty()) return;
+  const FrameMotion root = platform_frame(q, v);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const int parent = carried_.frames[k].parent;
+    out[k] = compose(parent < 0 ? root : out[std::size_t(parent)], carried_motions_[k], q, v);
+  }
+}
+
+FrameMotion Structure::carried_motion(int frame, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  std::vector<int> chain;  // the frame and its ancestors, root last
+  for (int f = frame; f >= 0; f = carried_.frames[std::size_t(f)].parent) chain.push_back(f);
+  FrameMotion m = platform_frame(q, v);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) m = compose(m, carried_motions_[std::size_t(*it)], q, v);
+  return m;
+}
+
+Eigen::Vector3d Structure::carried_position(int frame, const Eigen::VectorXd& q, const Eigen::Vector3d& rest) const {
+  const FrameMotion m = carried_motion(frame, q, Eigen::VectorXd::Zero(n_));
+  return m.origin + m.rotation * (rest - carried_origins_[std::size_t(frame)]);
 }
 
 Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {
@@ -156,13 +195,6 @@ Eigen::Vector3d Structure::position(int component, const Eigen::VectorXd& q, con
   const Eigen::Vector3d r = substructure_.reference_point;
   const Eigen::Vector3d in_platform = jm.point + jm.translation + rotation_matrix(jm.rotation) * (x - jm.point);
   return r + q.head<3>() + rotation_matrix(q.segment<3>(3)) * (in_platform - r);
-}
-
-Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& phi, const Eigen::Vector3d& u) {
-  // c₁ [u]× + c₂ ([u]× S + S [u]×) + (φ·u) (d₁ S + d₂ S²).
-  const auto c = left_jacobian_coefficients(phi.norm());
-  const Eigen::Matrix3d s = shapefn::cross_matrix(phi), su = shapefn::cross_matrix(u);
-  return c.c1 * su + c.c2 * (su * s + s * su) + phi.dot(u) * (c.d1 * s + c.d2 * s * s);
 }
 
 Structure::PointMotion Structure::point_motion(int component, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
@@ -235,22 +267,46 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
   mass.setZero(n_, n_);
   force.setZero(n_);
   const double g = gravity_;
+  // One body's Newton–Euler terms: its cog's Jacobian, rotation and J̇ q̇.
+  const auto add_body = [&](const meshes::MassProperties& body, const Eigen::Matrix3d& rotation, const Jacobian& jb,
+                            const Eigen::Matrix<double, 6, 1>& bias) {
+    Eigen::Matrix<double, 6, 1> inertial;  // what the body's momentum balance needs besides J q̈, gravity included
+    inertial.head<3>() = body.mass * (bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
+    mass.noalias() += body.mass * jb.topRows<3>().transpose() * jb.topRows<3>();
+    if (body.inertia.isZero(0.0)) {  // a point mass (a tower station)
+      force.noalias() -= jb.topRows<3>().transpose() * inertial.head<3>();
+      return;
+    }
+    const Eigen::Matrix3d inertia = rotation * body.inertia * rotation.transpose();
+    const Eigen::Vector3d omega = jb.bottomRows<3>() * v;
+    inertial.tail<3>() = inertia * bias.tail<3>() + omega.cross(inertia * omega);
+    force.noalias() -= jb.transpose() * inertial;
+    mass.noalias() += jb.bottomRows<3>().transpose() * inertia * jb.bottomRows<3>();
+  };
   for (const auto& b : bodies_) {
     const PointMotion pm = point_motion(b.component, q, v, b.mass.cog, true, j);
-    const Eigen::Matrix3d inertia = pm.rotation * b.mass.inertia * pm.rotation.transpose();
-    const Eigen::Vector3d omega = j.bottomRows<3>() * v;
-    Eigen::Matrix<double, 6, 1> inertial;  // what the body's momentum balance needs besides J q̈, gravity included
-    inertial.head<3>() = b.mass.mass * (pm.bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
-    inertial.tail<3>() = inertia * pm.bias.tail<3>() + omega.cross(inertia * omega);
-    force.noalias() -= j.transpose() * inertial;
-    mass.noalias() += b.mass.mass * j.topRows<3>().transpose() * j.topRows<3>();
-    mass.noalias() += j.bottomRows<3>().transpose() * inertia * j.bottomRows<3>();
+    add_body(b.mass, pm.rotation, j, pm.bias);
+  }
+  if (!carried_.bodies.empty()) {
+    std::vector<FrameMotion> frames;
+    carried_motions(q, v, frames);
+    for (const auto& b : carried_.bodies) {
+      const FrameMotion& f = frames[std::size_t(b.frame)];
+      const FrameMotion p = point_of(f, b.mass.cog - carried_origins_[std::size_t(b.frame)], v);
+      add_body(b.mass, f.rotation, p.jacobian, p.bias);
+    }
   }
   if (const auto f = flexible_.mass.rows(); f > 0) {
     const int first = first_flexible_dof();
     mass.block(first, first, f, f) += flexible_.mass;
     force.segment(first, f).noalias() -= flexible_.stiffness * q.segment(first, f);
     force.segment(first, f).noalias() -= flexible_.damping * v.segment(first, f);
+  }
+  if (const auto c = carried_.stiffness.rows(); c > 0) {
+    force.tail(c).noalias() -= carried_.stiffness * q.tail(c);
+  }
+  if (const auto c = carried_.damping.rows(); c > 0) {
+    force.tail(c).noalias() -= carried_.damping * v.tail(c);
   }
 }
 
@@ -265,6 +321,15 @@ Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n_);
   for (const auto& b : bodies_) {
     f -= b.mass.mass * gravity_ * jacobian(b.component, q, b.mass.cog).row(2).transpose();
+  }
+  if (carried_.bodies.empty()) return f;
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n_);
+  std::vector<FrameMotion> frames;
+  carried_motions(q, rest, frames);
+  for (const auto& b : carried_.bodies) {
+    const FrameMotion& frame = frames[std::size_t(b.frame)];
+    const FrameMotion p = point_of(frame, b.mass.cog - carried_origins_[std::size_t(b.frame)], rest);
+    f -= b.mass.mass * gravity_ * p.jacobian.row(2).transpose();
   }
   return f;
 }
@@ -288,12 +353,23 @@ double Structure::potential_energy(const Eigen::VectorXd& q) const {
   for (const auto& b : bodies_) e += b.mass.mass * gravity_ * position(b.component, q, b.mass.cog).z();
   const auto f = flexible_.stiffness.rows();
   const auto flexible = q.segment(first_flexible_dof(), f);
-  return e + 0.5 * flexible.dot(flexible_.stiffness * flexible);
+  e += 0.5 * flexible.dot(flexible_.stiffness * flexible);
+  if (carried_.bodies.empty()) return e;
+  std::vector<FrameMotion> frames;
+  carried_motions(q, Eigen::VectorXd::Zero(n_), frames);
+  for (const auto& b : carried_.bodies) {
+    const FrameMotion& frame = frames[std::size_t(b.frame)];
+    e += b.mass.mass * gravity_ *
+         (frame.origin + frame.rotation * (b.mass.cog - carried_origins_[std::size_t(b.frame)])).z();
+  }
+  if (const auto c = carried_.stiffness.rows(); c > 0) e += 0.5 * q.tail(c).dot(carried_.stiffness * q.tail(c));
+  return e;
 }
 
 double Structure::total_mass() const {
   double m = 0.0;
   for (const auto& b : bodies_) m += b.mass.mass;
+  for (const auto& b : carried_.bodies) m += b.mass.mass;
   return m;
 }
 

@@ -11,6 +11,7 @@
 
 #include "meshes/error.hpp"
 #include "tdsim/aero/dynamic_inflow.hpp"
+#include "tdsim/structure/turbine_structure.hpp"
 
 namespace tdsim {
 
@@ -44,46 +45,32 @@ Eigen::Vector3d apex_at_rest(const TurbineConfig& t) {
 
 }  // namespace
 
-std::vector<Attachment> turbine_attachments(const TurbineConfig& t) {
-  const Eigen::Matrix3d n = nacelle_rotation(t);
-  meshes::MassProperties nacelle = t.definition->nacelle;
-  nacelle.cog = yaw_bearing(t) + n * nacelle.cog;
-  nacelle.inertia = n * nacelle.inertia * n.transpose();
-  return {{"nacelle", nacelle}};
-}
-
-std::vector<HingedBody> turbine_hinged_bodies(const TurbineConfig& t) {
-  const TurbineDefinition& d = *t.definition;
-  const Eigen::Matrix3d frame = rotor_frame(t);
-  const Eigen::Vector3d apex = apex_at_rest(t), axis = frame.col(0);
-  meshes::MassProperties rotor = d.rotor_mass_in_rotor_frame();
-  rotor.cog = apex + frame * rotor.cog;
-  rotor.inertia = frame * rotor.inertia * frame.transpose();
-  meshes::MassProperties generator;
-  generator.mass = 0.0;
-  generator.cog = apex;
-  generator.inertia = d.generator_inertia * axis * axis.transpose();
-  return {{.name = "rotor", .dof = kRotorDof, .point = apex, .axis = axis, .ratio = 1.0, .mass = rotor},
-          {.name = "generator",
-           .dof = kRotorDof,
-           .point = apex,
-           .axis = axis,
-           .ratio = d.gearbox_ratio,
-           .mass = generator}};
-}
-
 Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::shared_ptr<const WindField> wind,
                  std::unique_ptr<Controller> controller, double step)
     : config_(config),
       bem_(config.definition->rotor, config.definition->aerodynamics),
       wind_(std::move(wind)),
       controller_(std::move(controller)),
-      dof_(structure.dof_index(kRotorDof, config.where)),
       ratio_(config.definition->gearbox_ratio),
       efficiency_(config.definition->generator_efficiency),
       step_(step) {
   const TurbineDefinition& d = *config.definition;
   const aero::Rotor& rotor = d.rotor;
+  const auto index = [&](const char* name) {
+    const auto& names = structure.dof_names();
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+  };
+  generator_ = index("GenDOF");
+  drivetrain_ = index("DrTrDOF");
+  yaw_ = index("YawDOF");
+  fore_aft_ = {index("TwFADOF1"), index("TwFADOF2")};
+  side_side_ = {index("TwSSDOF1"), index("TwSSDOF2")};
+  rotor_frame_ = structure.superstructure().frame_index(kRotorFrame);
+  if (rotor_frame_ < 0) {
+    throw meshes::InputError(
+        fmt::format("{}: the structure carries no turbine (turbine_superstructure)", config.where));
+  }
   if (rotor.blade_count > 3) {
     throw meshes::InputError(fmt::format("{}: {} blades, but the controllers' interface has 3 pitch demands",
                                          d.file.string(), rotor.blade_count));
@@ -133,25 +120,40 @@ Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::s
   const SteadyState steady = horizontal > 0.1 ? steady_state(d, config.baseline, horizontal) : SteadyState{};
   initial_speed_ = config.initial_rotor_speed.value_or(steady.rotor_speed);
   initial_pitch_ = config.initial_pitch.value_or(horizontal > 0.1 ? steady.pitch : config.baseline.min_pitch);
+  if (generator_ < 0 && initial_speed_ != 0.0) {
+    throw meshes::InputError(
+        fmt::format("{}: without GenDOF the generator is locked, but the rotor would start at {:.4g} rpm: give "
+                    "initial_rotor_speed_rpm: 0 or add GenDOF to dofs",
+                    config.where, initial_speed_ * rpm));
+  }
 }
 
-void Turbine::initial_rates(Eigen::Ref<Eigen::VectorXd> v) const { v[dof_] = initial_speed_; }
+void Turbine::initial_rates(Eigen::Ref<Eigen::VectorXd> v) const {
+  if (generator_ >= 0) v[generator_] = initial_speed_;
+}
+
+double Turbine::rotor_azimuth(const Eigen::VectorXd& q) const {
+  return (generator_ < 0 ? 0.0 : q[generator_]) + (drivetrain_ < 0 ? 0.0 : q[drivetrain_]);
+}
+
+double Turbine::rotor_speed(const Eigen::VectorXd& v) const {
+  return generator_speed(v) + (drivetrain_ < 0 ? 0.0 : v[drivetrain_]);
+}
 
 ControllerInputs Turbine::measure(const Context& c, const Held& held) const {
-  const auto& p = c.platform();
-  const double speed = c.v[dof_];
-  const Eigen::Vector3d hub_wind = wind_->velocity(c.t, p.position(apex_rest_));
+  const double generator = ratio_ * generator_speed(c.v);
+  const Eigen::Vector3d hub_wind = wind_->velocity(c.t, c.structure.carried_position(rotor_frame_, c.q, apex_rest_));
   ControllerInputs in;
   in.time = c.t;
   in.step = step_;
-  in.generator_speed = ratio_ * speed;
-  in.rotor_speed = speed;
+  in.generator_speed = generator;
+  in.rotor_speed = rotor_speed(c.v);
   in.blade_pitch = held.demand.blade_pitch;
   in.generator_torque = held.demand.generator_torque;
-  in.electrical_power = efficiency_ * held.demand.generator_torque * ratio_ * speed;
+  in.electrical_power = efficiency_ * held.demand.generator_torque * generator;
   in.hub_wind_speed = std::hypot(hub_wind.x(), hub_wind.y());
-  in.azimuth = std::fmod(std::fmod(c.q[dof_], 2.0 * pi) + 2.0 * pi, 2.0 * pi);
-  in.nacelle_yaw = config_.nacelle_yaw;
+  in.azimuth = std::fmod(std::fmod(rotor_azimuth(c.q), 2.0 * pi) + 2.0 * pi, 2.0 * pi);
+  in.nacelle_yaw = config_.nacelle_yaw + (yaw_ < 0 ? 0.0 : c.q[yaw_]);
   return in;
 }
 
@@ -182,13 +184,14 @@ void Turbine::update(const Context& c, std::any& discrete) const {
 
 Turbine::Aero Turbine::aerodynamics(const Context& c, const Held& held, Solve solve, Held* update) const {
   const auto& p = c.platform();
-  const Eigen::Matrix3d body = p.rotation * Eigen::AngleAxisd(c.q[dof_], shaft_rest_).toRotationMatrix();
+  FrameMotion rotor_motion = c.structure.carried_motion(rotor_frame_, c.q, c.v);
+  const Eigen::Matrix3d& body = rotor_motion.rotation;  // platform axes at rest to world
   Aero a;
-  a.axis = p.rotation * shaft_rest_;
-  a.apex = p.position(apex_rest_);
-  a.platform_arm = p.arm(apex_rest_);
-  const Eigen::Vector3d apex_velocity = p.velocity_at(apex_rest_);
-  const Eigen::Vector3d omega = p.omega + c.v[dof_] * a.axis;
+  a.axis = body * shaft_rest_;
+  a.apex = rotor_motion.origin;
+  const Eigen::Vector3d apex_velocity = rotor_motion.jacobian.topRows<3>() * c.v;
+  const Eigen::Vector3d omega = rotor_motion.jacobian.bottomRows<3>() * c.v;
+  a.apex_jacobian = std::move(rotor_motion.jacobian);
   // The skew of the wake: the wind at the apex relative to it, against the shaft.
   const Eigen::Vector3d relative = wind_->velocity(c.t, a.apex) - apex_velocity;
   const double axial = relative.dot(a.axis);
@@ -309,10 +312,12 @@ void Turbine::add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd>, con
                         Eigen::Ref<Eigen::VectorXd>, std::vector<double>&) const {
   const auto& h = std::any_cast<const Held&>(discrete);
   const Aero a = loads_at(c, h);
-  // The rotor is carried by the platform: its wrench there, plus the torque on its own hinge; the
-  // generator's torque pair acts between rotor and nacelle, on the hinge only.
-  loads.add_platform_wrench(a.force, a.moment + a.platform_arm.cross(a.force));
-  loads.generalized()[dof_] += a.moment.dot(a.axis) - ratio_ * h.demand.generator_torque;
+  // The rotor's wrench at the apex through its Jacobian (the platform, the tower's modes, the yaw,
+  // the shaft); the generator's torque pair acts between the generator and the nacelle, on its DOF only.
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench << a.force, a.moment;
+  loads.generalized().noalias() += a.apex_jacobian.transpose() * wrench;
+  if (generator_ >= 0) loads.generalized()[generator_] -= ratio_ * h.demand.generator_torque;
 }
 
 std::vector<ChannelInfo> Turbine::channels() const {
@@ -325,7 +330,12 @@ std::vector<ChannelInfo> Turbine::channels() const {
       {"GenSpeed", "rpm", "generator speed"},
       {"GenTq", "kN-m", "generator torque, high-speed shaft"},
       {"GenPwr", "kW", "electrical power"},
+      {"NacYaw", "deg", "nacelle yaw, fixed angle plus YawDOF"},
+      {"TTDspFA", "m", "tower-top fore-aft deflection (tower-base x), TwFADOF1 + TwFADOF2"},
+      {"TTDspSS", "m", "tower-top side-side deflection (tower-base y), TwSSDOF1 + TwSSDOF2"},
   };
+  if (drivetrain_ >= 0)
+    c.push_back({"LSShftTq", "kN-m", "low-speed shaft torque of the drivetrain's spring and damper"});
   for (std::size_t b = 1; b <= blades_.size(); ++b) {
     c.push_back({fmt::format("BldPitch{}", b), "deg", fmt::format("pitch of blade {}", b)});
   }
@@ -347,7 +357,7 @@ void Turbine::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const
   const auto& h = std::any_cast<const Held&>(discrete);
   const Aero a = loads_at(c, h);
   const aero::Rotor& rotor = bem_.rotor();
-  const double speed = c.v[dof_];
+  const double speed = rotor_speed(c.v), generator = ratio_ * generator_speed(c.v);
   const double radius = rotor.tip_radius * std::cos(rotor.precone);
   const double area_q = 0.5 * rotor.air_density * pi * radius * radius;
   const Eigen::Vector3d hub_wind = wind_->velocity(c.t, hub_rest_);
@@ -355,11 +365,21 @@ void Turbine::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const
   const double v = a.disc_wind.dot(a.axis);
   Eigen::Index k = 0;
   for (double x : {hub_wind.x(), hub_wind.y(), hub_wind.z()}) values[k++] = x;
-  values[k++] = std::fmod(std::fmod(c.q[dof_], 2.0 * pi) + 2.0 * pi, 2.0 * pi) * degrees;
+  values[k++] = std::fmod(std::fmod(rotor_azimuth(c.q), 2.0 * pi) + 2.0 * pi, 2.0 * pi) * degrees;
   values[k++] = speed * rpm;
-  values[k++] = ratio_ * speed * rpm;
+  values[k++] = generator * rpm;
   values[k++] = h.demand.generator_torque / 1000.0;
-  values[k++] = efficiency_ * h.demand.generator_torque * ratio_ * speed / 1000.0;
+  values[k++] = efficiency_ * h.demand.generator_torque * generator / 1000.0;
+  values[k++] = (config_.nacelle_yaw + (yaw_ < 0 ? 0.0 : c.q[yaw_])) * degrees;
+  const auto sum = [&](const std::array<int, 2>& dofs) {
+    return (dofs[0] < 0 ? 0.0 : c.q[dofs[0]]) + (dofs[1] < 0 ? 0.0 : c.q[dofs[1]]);
+  };
+  values[k++] = sum(fore_aft_);
+  values[k++] = sum(side_side_);
+  if (drivetrain_ >= 0) {
+    const auto& d = *config_.definition;
+    values[k++] = (d.drivetrain_stiffness * c.q[drivetrain_] + d.drivetrain_damping * c.v[drivetrain_]) / 1000.0;
+  }
   for (std::size_t b = 0; b < blades_.size(); ++b) values[k++] = h.demand.blade_pitch[b] * degrees;
   values[k++] = thrust;
   values[k++] = torque;

@@ -8,9 +8,14 @@
 
 #include <Eigen/Core>
 
-#include "tdsim/structure.hpp"
-
 namespace tdsim {
+
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< rows: velocity of a point (3), angular velocity (3)
+
+/// The left Jacobian J_l of a rotation vector: ω = J_l(φ) φ̇ in world axes.
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
+/// D J_l(φ)[u], its derivative along u (so that ω̇ = J_l φ̈ + D J_l(φ)[φ̇] φ̇).
+Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& rotation_vector, const Eigen::Vector3d& u);
 
 /// A joint's motion in its parent's axes: the child's origin at offset + B q + ½ (qᵀ S q) shortening,
 /// its axes turned by the rotation vector A q.

@@ -1,13 +1,15 @@
 // The wind turbine as a component of the System (tdsim/src/turbine/README.md; paper eq. 7, F_aer and
 // F_cont): the rotor's blade-element momentum loads on the relative wind each blade node sees (the
-// wind field at the node's current position, the platform's motion, the rotor's rotation), the
-// generator torque on the rotor's DOF, and the controller sampled after accepted steps. The rotor and
-// the generator are bodies of the structure on the shaft's hinge (their DOF is the rotor azimuth,
-// ElastoDyn's GenDOF); the nacelle is carried by the platform. The induction factors are solved on
-// every accepted step and held through the step's stages (a wake frozen for one step), or solved at
-// every stage (`induction: stage`). Units: N, N m, m, rad, rad/s, W, s.
+// wind field at the node's current position, the motion of the rotor carried by the platform, the
+// tower's deflection, the nacelle's yaw and the rotor's rotation), the generator torque on the
+// generator's DOF, and the controller sampled after accepted steps. The rotor, nacelle and generator
+// are bodies of the structure's superstructure (tdsim/structure/turbine_structure.hpp: the rotor
+// azimuth is GenDOF + DrTrDOF, ElastoDyn's). The induction factors are solved on every accepted step
+// and held through the step's stages (a wake frozen for one step), or solved at every stage
+// (`induction: stage`). Units: N, N m, m, rad, rad/s, W, s.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -22,21 +24,14 @@
 
 namespace tdsim {
 
-/// The DOF name of the rotor's azimuth.
-inline constexpr const char* kRotorDof = "GenDOF";
-
-/// The turbine's nacelle (an attachment of the platform) and its rotor and generator (hinged
-/// bodies), placed on the platform by the model's `turbine:` (nacelle yaw), platform axes at rest.
-std::vector<Attachment> turbine_attachments(const TurbineConfig& turbine);
-std::vector<HingedBody> turbine_hinged_bodies(const TurbineConfig& turbine);
-
 class Turbine final : public Component {
  public:
   /// The rotor's aerodynamic sums at one evaluation.
   struct Aero {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();  ///< about the apex, world
     Eigen::Vector3d axis = Eigen::Vector3d::Zero();                                     ///< the shaft, downwind, world
-    Eigen::Vector3d apex = Eigen::Vector3d::Zero(), platform_arm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d apex = Eigen::Vector3d::Zero();
+    Jacobian apex_jacobian;                               ///< of the apex's velocity and the rotor's angular velocity
     Eigen::Vector3d disc_wind = Eigen::Vector3d::Zero();  ///< mean relative wind over the elements, world
     double skew = 0.0;                                    ///< rad
   };
@@ -70,7 +65,6 @@ class Turbine final : public Component {
   void outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete,
                Eigen::Ref<Eigen::VectorXd> values) const override;
 
-  int rotor_dof() const { return dof_; }
   /// The rotor speed (rad/s) and pitch (rad) it starts at: the model's, else the fixed-base steady
   /// state of the controller's laws at the hub's wind speed at t = 0.
   double initial_rotor_speed() const { return initial_speed_; }
@@ -86,11 +80,19 @@ class Turbine final : public Component {
   /// The loads at `c`: the last update's when `c` is its state, else the held induction's (or solved).
   Aero loads_at(const Context& c, const Held& held) const;
 
+  /// The rotor's azimuth (rad) and speed (rad/s): the generator's plus the drivetrain's twist.
+  double rotor_azimuth(const Eigen::VectorXd& q) const;
+  double rotor_speed(const Eigen::VectorXd& v) const;
+  /// The generator's speed on the low-speed shaft (rad/s): 0 when it is locked (no GenDOF).
+  double generator_speed(const Eigen::VectorXd& v) const { return generator_ < 0 ? 0.0 : v[generator_]; }
+
   TurbineConfig config_;
   aero::BladeElementMomentum bem_;
   std::shared_ptr<const WindField> wind_;
   std::unique_ptr<Controller> controller_;
-  int dof_ = 0;
+  int generator_ = -1, drivetrain_ = -1, yaw_ = -1;  ///< DOF indices, −1 when held
+  std::array<int, 2> fore_aft_{-1, -1}, side_side_{-1, -1};
+  int rotor_frame_ = 0;
   double ratio_ = 1.0, efficiency_ = 1.0;
   Eigen::Vector3d apex_rest_;   ///< platform axes
   Eigen::Vector3d shaft_rest_;  ///< platform axes, unit
