@@ -48,7 +48,7 @@ TEST(FrameChain, PlatformAndHingeAreTheRigidBodyTree) {
   const auto& joint = *s.components[1].joint;
   const auto wec = compose(body, hinge(7, joint.point - r, joint.axis, 6), q, v);
   for (const auto& [component, point] :
-       {std::pair{0, point_of(body, x - r, v)}, std::pair{1, point_of(wec, x - joint.point, v)}}) {
+       {std::pair{0, point_of(body, x - r)}, std::pair{1, point_of(wec, x - joint.point)}}) {
     EXPECT_LT((point.origin - structure.position(component, q, x)).norm(), 1e-10) << component;
     EXPECT_LT((point.jacobian - structure.jacobian(component, q, x)).norm(), 1e-10) << component;
     EXPECT_LT((point.bias - structure.bias_acceleration(component, q, v, x)).norm(), 1e-10) << component;
@@ -85,7 +85,7 @@ TEST(FrameChain, ElasticStationUnderHingesGivesTheRatesOfItsPoses) {
     f = compose(f, station, at, rates);
     f = compose(f, yaw, at, rates);
     f = compose(f, spin, at, rates);
-    return point_of(f, blade_point, rates);
+    return point_of(f, blade_point);
   };
   const auto p = motion(q, v);
   const double h = 1e-6;

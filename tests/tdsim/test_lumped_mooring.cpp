@@ -385,7 +385,8 @@ TEST(LumpedMooring, SlowSurgeGivesTheQuasiStaticTensions) {
   EXPECT_LT(worst_mean, 0.01);
 
   // Line 1 (anchor at +x: the fairlead surges along its plane).
-  const auto& chain = oc3_lines().types[0];
+  const auto deck = oc3_lines();
+  const auto& chain = deck.types[0];
   const double area = pi * chain.diameter * chain.diameter / 4.0;
   const PlaneLine plane{902.2, sea.gravity * (chain.mass_per_length - sea.density * area), chain.ea, {}, -320.0};
   const Eigen::Vector3d along = -Eigen::Vector3d::UnitX();  // from the anchor towards the fairlead

@@ -125,6 +125,7 @@ TEST(TurbineStructure, ChainVelocitiesAndBiasesMatchFiniteDifferences) {
     const Eigen::Matrix3d turn = (ahead.rotation * behind.rotation.transpose() - Eigen::Matrix3d::Identity()) / (2 * h);
     const Eigen::Matrix3d skew = 0.5 * (turn - turn.transpose());
     const Eigen::Vector3d omega(skew(2, 1), skew(0, 2), skew(1, 0));
+    EXPECT_LT((m.jacobian * v - m.velocity).norm(), 1e-12 * m.velocity.norm()) << frame;
     EXPECT_LT((m.jacobian.topRows<3>() * v - velocity).norm(), 1e-6 * velocity.norm()) << frame;
     EXPECT_LT((m.jacobian.bottomRows<3>() * v - omega).norm(), 1e-6 * omega.norm()) << frame;
     const Eigen::Matrix<double, 6, 1> bias = (ahead.jacobian * v - behind.jacobian * v) / (2 * h);

@@ -68,16 +68,14 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
       throw meshes::InputError(fmt::format(
           "the carried frame '{}' needs an earlier parent and a motion on the superstructure's {} DOFs", f.name, nc));
     }
-    LocalMotion m;
+    LocalMotion m;  // on the superstructure's DOFs, the last nc
     m.offset = f.offset;
-    m.translation = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n_);
-    m.rotation = m.translation;
-    if (f.translation.size() > 0) m.translation.rightCols(nc) = f.translation;
-    if (f.rotation.size() > 0) m.rotation.rightCols(nc) = f.rotation;
+    m.first_dof = n_ - nc;
+    m.translation = f.translation.size() > 0 ? f.translation : Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nc);
+    m.rotation = f.rotation.size() > 0 ? f.rotation : Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nc);
     if (f.shortening.size() > 0) {
       m.shortening_axis = f.shortening_axis;
-      m.shortening = Eigen::MatrixXd::Zero(n_, n_);
-      m.shortening.bottomRightCorner(nc, nc) = f.shortening;
+      m.shortening = f.shortening;
     }
     carried_motions_.push_back(std::move(m));
     carried_origins_.push_back((f.parent < 0 ? Eigen::Vector3d::Zero() : carried_origins_[std::size_t(f.parent)]) +
@@ -153,6 +151,7 @@ FrameMotion Structure::platform_frame(const Eigen::VectorXd& q, const Eigen::Vec
   root.rotation = pm.rotation;
   root.origin = position(0, q, Eigen::Vector3d::Zero());
   root.bias = pm.bias;
+  root.velocity.noalias() = root.jacobian * v;
   return root;
 }
 
@@ -290,11 +289,35 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
   if (!carried_.bodies.empty()) {
     std::vector<FrameMotion> frames;
     carried_motions(q, v, frames);
+    // The point masses (the tower's stations) in one product: their rows √m J_v stacked, and
+    // √m (J̇ v + g).
+    Eigen::Index rows = 0;
+    for (const auto& b : carried_.bodies) rows += b.mass.inertia.isZero(0.0) ? 3 : 0;
+    Eigen::MatrixXd stacked(rows, n_);
+    Eigen::VectorXd weighted(rows);
+    rows = 0;
     for (const auto& b : carried_.bodies) {
       const FrameMotion& f = frames[std::size_t(b.frame)];
-      const FrameMotion p = point_of(f, b.mass.cog - carried_origins_[std::size_t(b.frame)], v);
-      add_body(b.mass, f.rotation, p.jacobian, p.bias);
+      const Eigen::Vector3d local = b.mass.cog - carried_origins_[std::size_t(b.frame)];
+      if (!b.mass.inertia.isZero(0.0)) {
+        const FrameMotion p = point_of(f, local);
+        add_body(b.mass, f.rotation, p.jacobian, p.bias);
+        continue;
+      }
+      const double root = std::sqrt(b.mass.mass);
+      const auto add_point = [&](const FrameMotion& p) {
+        stacked.middleRows(rows, 3) = root * p.jacobian.topRows<3>();
+        weighted.segment<3>(rows) = root * (p.bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
+      };
+      if (local.isZero(0.0)) {
+        add_point(f);
+      } else {
+        add_point(point_of(f, local));
+      }
+      rows += 3;
     }
+    mass.noalias() += stacked.transpose() * stacked;
+    force.noalias() -= stacked.transpose() * weighted;
   }
   if (const auto f = flexible_.mass.rows(); f > 0) {
     const int first = first_flexible_dof();
@@ -328,7 +351,7 @@ Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q) const {
   carried_motions(q, rest, frames);
   for (const auto& b : carried_.bodies) {
     const FrameMotion& frame = frames[std::size_t(b.frame)];
-    const FrameMotion p = point_of(frame, b.mass.cog - carried_origins_[std::size_t(b.frame)], rest);
+    const FrameMotion p = point_of(frame, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
     f -= b.mass.mass * gravity_ * p.jacobian.row(2).transpose();
   }
   return f;

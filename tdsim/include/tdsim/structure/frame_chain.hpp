@@ -18,13 +18,15 @@ Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& rotation_vector);
 Eigen::Matrix3d left_jacobian_derivative(const Eigen::Vector3d& rotation_vector, const Eigen::Vector3d& u);
 
 /// A joint's motion in its parent's axes: the child's origin at offset + B q + ½ (qᵀ S q) shortening,
-/// its axes turned by the rotation vector A q.
+/// its axes turned by the rotation vector A q — on the DOFs first_dof … first_dof + k − 1 (k the
+/// columns of B and A: all n DOFs from 0, or the block a joint moves with).
 struct LocalMotion {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();           ///< m
-  Eigen::Matrix<double, 3, Eigen::Dynamic> translation;       ///< B (3 × n), m per unit of q
-  Eigen::Matrix<double, 3, Eigen::Dynamic> rotation;          ///< A (3 × n), rad per unit of q
+  Eigen::Index first_dof = 0;                                 ///< the block's first DOF
+  Eigen::Matrix<double, 3, Eigen::Dynamic> translation;       ///< B (3 × k), m per unit of q
+  Eigen::Matrix<double, 3, Eigen::Dynamic> rotation;          ///< A (3 × k), rad per unit of q
   Eigen::Vector3d shortening_axis = Eigen::Vector3d::Zero();  ///< unit, or zero for none
-  Eigen::MatrixXd shortening;                                 ///< S (n × n, symmetric), m per unit of q²
+  Eigen::MatrixXd shortening;                                 ///< S (k × k, symmetric) or empty, m per unit of q²
 };
 
 /// A frame's pose, its origin's velocity and its angular velocity as J v (rows 0–2 and 3–5), and
@@ -33,6 +35,7 @@ struct FrameMotion {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   Jacobian jacobian;
+  Eigen::Matrix<double, 6, 1> velocity = Eigen::Matrix<double, 6, 1>::Zero();  ///< J v, composed with it
   Eigen::Matrix<double, 6, 1> bias = Eigen::Matrix<double, 6, 1>::Zero();
   /// The world frame for n DOFs: at rest, no Jacobian.
   static FrameMotion world(int dofs);
@@ -42,8 +45,8 @@ struct FrameMotion {
 FrameMotion compose(const FrameMotion& parent, const LocalMotion& local, const Eigen::VectorXd& q,
                     const Eigen::VectorXd& v);
 
-/// A point at `local` (m, the frame's axes) at velocities v: its position, its velocity's Jacobian
-/// (with the frame's angular velocity in rows 3–5) and its acceleration's bias.
-FrameMotion point_of(const FrameMotion& frame, const Eigen::Vector3d& local, const Eigen::VectorXd& v);
+/// A point at `local` (m, the frame's axes) moving with the frame: its position, its velocity and
+/// its Jacobian (with the frame's angular velocity in rows 3–5) and its acceleration's bias.
+FrameMotion point_of(const FrameMotion& frame, const Eigen::Vector3d& local);
 
 }  // namespace tdsim
