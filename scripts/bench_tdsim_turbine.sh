@@ -3,7 +3,9 @@
 # OC3 spar (state-space radiation, drag, catenary lines) with the NREL 5 MW (rigid rotor, BEM on 57
 # nodes, tower influence, OC3-Hywind controller) at dt = 0.0125 s (288,000 RK4 steps) — in still
 # water and steady 11 m/s, then in the example's JONSWAP sea and a Kaimal class B field (31 × 31,
-# 0.05 s; generated for 600 s, periodic, reused over the hour), then the same sea without the turbine.
+# 0.05 s; generated for 600 s, periodic, reused over the hour), the same with the elastic turbine of
+# examples/oc3/fowt.yaml (the tower's 4 modes, yaw, drivetrain: 13 DOFs), then the same sea without
+# the turbine.
 # The database: ../shared's WAMIT files, else the demo's. Prints tdsim's step-loop time and the
 # process's CPU time; the target is ≥ 300× real time (issue #13).
 # Usage: scripts/bench_tdsim_turbine.sh
@@ -35,6 +37,7 @@ run() {  # label, then tdsim's arguments
 run "turbine, steady 11 m/s, still water" examples/oc3/turbine.yaml "${common[@]}" \
   --set "wind={type: steady, speed: 11}" --set "waves={type: still}"
 run "turbine, Kaimal 11 m/s, JONSWAP" examples/oc3/turbine.yaml "${common[@]}" --set "wind.duration=600"
+run "elastic turbine (fowt.yaml), Kaimal, JONSWAP" examples/oc3/fowt.yaml "${common[@]}" --set "wind.duration=600"
 # The same model without the turbine: the wind and turbine keys removed, an RNA attachment instead.
 awk '/^turbine:|^wind:/ {next} {print} /^attachments:/ {print "  - {name: rna, mass: 350000, cog: [-0.3, 0, 89.5], inertia: [4.4e7, 2.3e7, 2.6e7, 0, 0, 0]}"}' \
   examples/oc3/turbine.yaml | sed "s|substructure: substructure.yaml|substructure: $PWD/examples/oc3/substructure.yaml|" \

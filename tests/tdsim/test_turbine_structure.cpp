@@ -115,9 +115,10 @@ TEST(TurbineStructure, ChainVelocitiesAndBiasesMatchFiniteDifferences) {
   q << 0.4, -0.3, 0.2, 0.05, -0.08, 0.1, 0.6, -0.4, 0.05, 0.03, 0.02, 1.3, 0.01;
   v << 0.2, 0.1, -0.3, 0.02, 0.03, -0.01, 0.5, 0.3, -0.2, 0.1, 0.05, 1.2, 0.02;
   const double h = 1e-6;
-  // A station halfway up the tower (its foreshortening), the nacelle and the rotor.
+  // The tower top (its deflection, slopes and foreshortening), the nacelle and the rotor.
   for (const int frame :
-       {7, s.superstructure().frame_index(tdsim::kNacelleFrame), s.superstructure().frame_index(tdsim::kRotorFrame)}) {
+       {s.superstructure().frame_index(tdsim::kTowerTopFrame), s.superstructure().frame_index(tdsim::kNacelleFrame),
+        s.superstructure().frame_index(tdsim::kRotorFrame)}) {
     const tdsim::FrameMotion m = s.carried_motion(frame, q, v);
     const tdsim::FrameMotion ahead = s.carried_motion(frame, q + h * v, v);
     const tdsim::FrameMotion behind = s.carried_motion(frame, q - h * v, v);
@@ -202,4 +203,55 @@ TEST(TurbineStructure, EnergyIsConservedWithTheRotorSpinningOnTheSwayingTower) {
     EXPECT_LT(coarse, 1e-5) << "g = " << g;
     EXPECT_GT(coarse / fine, 16.0) << "g = " << g << ": " << coarse << " " << fine;
   }
+}
+
+// The tower as a flexible member (its inertia invariants summed once per evaluation) against the
+// same points as point-mass bodies, each on a frame of its own composed from the tower base: the
+// mass matrix, the velocity and gravity terms, gravity's force and the potential energy at a state
+// with every DOF moving agree to round-off.
+TEST(TurbineStructure, FlexibleMemberEqualsItsPointsOnFramesOfTheirOwn) {
+  const std::vector<std::string> all(tdsim::kTurbineDofs.begin(), tdsim::kTurbineDofs.end());
+  const tdsim::Superstructure member = tdsim::turbine_superstructure(land_turbine(all), 9.80665);
+  ASSERT_EQ(member.members.size(), 1u);
+  tdsim::Superstructure points = member;
+  points.members.clear();
+  const auto& tower = member.members.front();
+  const auto nc = static_cast<Eigen::Index>(member.dofs.size());
+  const Eigen::Index k = tower.deflection.front().cols();
+  Eigen::Vector3d base_origin = Eigen::Vector3d::Zero();
+  for (int f = tower.frame; f >= 0; f = member.frames[std::size_t(f)].parent) {
+    base_origin += member.frames[std::size_t(f)].offset;
+  }
+  for (std::size_t p = 0; p < tower.masses.size(); ++p) {
+    tdsim::CarriedFrame station;
+    station.name = "point";
+    station.parent = tower.frame;
+    station.offset = tower.rest[p];
+    station.translation = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nc);
+    station.translation.middleCols(tower.first_dof, k) = tower.deflection[p];
+    station.rotation = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, nc);
+    station.shortening_axis = tower.shortening_axis;
+    station.shortening = Eigen::MatrixXd::Zero(nc, nc);
+    station.shortening.block(tower.first_dof, tower.first_dof, k, k) = tower.shortening[p];
+    points.frames.push_back(station);
+    meshes::MassProperties mass;
+    mass.mass = tower.masses[p];
+    mass.cog = base_origin + tower.rest[p];
+    mass.inertia.setZero();
+    points.bodies.push_back({"point", static_cast<int>(points.frames.size()) - 1, mass});
+  }
+  const tdsim::Structure a(platform(), {}, {}, 9.80665, member), b(platform(), {}, {}, 9.80665, points);
+  const int n = a.dof_count();
+  Eigen::VectorXd q(n), v(n);
+  q << 0.4, -0.3, 0.2, 0.05, -0.08, 0.1, 0.6, -0.4, 0.05, 0.03, 0.02, 1.3, 0.01;
+  v << 0.2, 0.1, -0.3, 0.02, 0.03, -0.01, 0.5, 0.3, -0.2, 0.1, 0.05, 1.2, 0.02;
+  Eigen::MatrixXd ma, mb;
+  Eigen::VectorXd fa, fb;
+  a.dynamics(q, v, ma, fa);
+  b.dynamics(q, v, mb, fb);
+  EXPECT_LT((ma - mb).norm(), 1e-12 * mb.norm());
+  EXPECT_LT((fa - fb).norm(), 1e-12 * fb.norm());
+  EXPECT_LT((a.gravity_force(q) - b.gravity_force(q)).norm(), 1e-12 * b.gravity_force(q).norm());
+  EXPECT_NEAR(a.potential_energy(q), b.potential_energy(q), 1e-12 * std::abs(b.potential_energy(q)));
+  EXPECT_DOUBLE_EQ(a.total_mass(), b.total_mass());
 }

@@ -49,14 +49,32 @@ struct CarriedBody {
   meshes::MassProperties mass;  ///< cog in platform axes at rest; inertia about it, platform axes
 };
 
+/// A flexible member's distributed mass (the tower; ElastoDyn's floating frame of reference): point
+/// masses that move with its base frame and by their own deflection, linear in a block of the
+/// superstructure's DOFs with a quadratic shortening along one axis. Its inertia terms are summed
+/// into the invariants of the member (mass, first and second moments, their couplings with the
+/// deflection) once per evaluation, not through a frame per point.
+struct FlexibleMember {
+  std::string name;
+  int frame = 0;                      ///< the base frame
+  Eigen::Index first_dof = 0;         ///< the block, among the superstructure's DOFs
+  std::vector<double> masses;         ///< kg, per point
+  std::vector<Eigen::Vector3d> rest;  ///< m, from the base frame's origin, platform axes at rest
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> deflection;  ///< per point, 3 × the block, m per unit
+  Eigen::Vector3d shortening_axis = Eigen::Vector3d::UnitZ();
+  std::vector<Eigen::MatrixXd> shortening;  ///< per point, the block × the block: ½ qᵀ S q along the axis
+};
+
 /// What the platform carries beyond the substructure (no hydrodynamics): its DOFs, after the
-/// substructure's, with their own springs and dampers, its frames and its bodies.
+/// substructure's, with their own springs and dampers, its frames, its bodies and its flexible
+/// members.
 struct Superstructure {
   std::vector<std::string> dofs;
   std::vector<bool> rotation;          ///< per DOF: an angle (rad) or a length (m)
   Eigen::MatrixXd stiffness, damping;  ///< DOFs × DOFs (N/m, N m/rad; N s/m, N m s/rad), or empty
   std::vector<CarriedFrame> frames;
   std::vector<CarriedBody> bodies;
+  std::vector<FlexibleMember> members;
   /// The index of the frame named `name`, or −1.
   int frame_index(const std::string& name) const;
 };
@@ -145,6 +163,10 @@ class Structure {
     int component;  ///< the component whose motion it follows (0: platform)
     meshes::MassProperties mass;
   };
+  /// A flexible member's sums at (q, v): its generalized mass (added to `mass`) and the force of
+  /// gravity and its velocity terms (added to `force`); with `gravity_only`, only gravity's force.
+  void add_member(const FlexibleMember& member, const FrameMotion& base, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& v, bool gravity_only, Eigen::MatrixXd* mass, Eigen::VectorXd& force) const;
   /// Every carried frame's motion at (q, v) into `out` (sized to the frames).
   void carried_motions(const Eigen::VectorXd& q, const Eigen::VectorXd& v, std::vector<FrameMotion>& out) const;
   FrameMotion platform_frame(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;

@@ -100,6 +100,23 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
       throw meshes::InputError(fmt::format("the carried body '{}' needs a frame and a mass of zero or more", b.name));
     }
   }
+  for (const auto& m : carried.members) {
+    const std::size_t points = m.masses.size();
+    bool sized = m.frame >= 0 && m.frame < static_cast<int>(carried.frames.size()) && m.rest.size() == points &&
+                 m.deflection.size() == points && m.shortening.size() == points;
+    for (std::size_t k = 0; sized && k < points; ++k) {
+      const auto block = m.deflection[k].cols();
+      sized = m.masses[k] >= 0.0 && m.first_dof >= 0 && m.first_dof + block <= nc && m.deflection[k].rows() == 3 &&
+              block == m.deflection.front().cols() && m.shortening[k].rows() == block &&
+              m.shortening[k].cols() == block;
+    }
+    if (!sized) {
+      throw meshes::InputError(fmt::format(
+          "the flexible member '{}' needs a frame, and per point a mass of zero or more, a rest position, a deflection "
+          "and a shortening on one block of the superstructure's DOFs",
+          m.name));
+    }
+  }
 }
 
 bool Structure::dof_is_rotation(int dof) const {
@@ -261,6 +278,65 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
   dynamics(q, v, mass, force, buffer);
 }
 
+void Structure::add_member(const FlexibleMember& member, const FrameMotion& base, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v, bool gravity_only, Eigen::MatrixXd* mass,
+                           Eigen::VectorXd& force) const {
+  // A point at ρ = R r(q) from the base's origin moves with J = J_v − [ρ]× J_ω + R B̃ on the block
+  // (B̃ = B + e (S q)ᵀ) and accelerates at q̈ = 0 by a = a_o + α × ρ + ω × (ω × ρ) + 2 ω × R ṙ + R e
+  // (q̇ᵀ S q̇). Σ m Jᵀ J and Σ m Jᵀ (a + g) are then the base's 6 × 6 rigid-body form with the
+  // member's mass, first moment and inertia, its couplings with the block, and the block's own.
+  const Eigen::Index k = member.deflection.front().cols(), first = hydro_dofs_ + member.first_dof;
+  const auto qb = q.segment(first, k), vb = v.segment(first, k);
+  const Eigen::Matrix3d& rotation = base.rotation;
+  const Eigen::Vector3d omega = base.velocity.tail<3>(), alpha = base.bias.tail<3>();
+  const Eigen::Vector3d origin_acceleration =
+      (gravity_only ? Eigen::Vector3d::Zero() : Eigen::Vector3d(base.bias.head<3>())) +
+      Eigen::Vector3d(0.0, 0.0, gravity_);
+  const Eigen::Vector3d axis = rotation * member.shortening_axis;
+  double total = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero(), net_force = Eigen::Vector3d::Zero(),
+                  net_moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  Eigen::Matrix<double, 6, Eigen::Dynamic> coupling = Eigen::Matrix<double, 6, Eigen::Dynamic>::Zero(6, k);
+  Eigen::MatrixXd block_mass = Eigen::MatrixXd::Zero(k, k);
+  Eigen::VectorXd block_force = Eigen::VectorXd::Zero(k);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> map(3, k);
+  for (std::size_t p = 0; p < member.masses.size(); ++p) {
+    const double m = member.masses[p];
+    const Eigen::VectorXd sq = member.shortening[p] * qb;
+    const Eigen::Vector3d rho = rotation * (member.rest[p] + member.deflection[p] * qb) + 0.5 * qb.dot(sq) * axis;
+    map.noalias() = rotation * member.deflection[p] + axis * sq.transpose();  // R B̃
+    Eigen::Vector3d a = origin_acceleration;
+    if (!gravity_only) {
+      const Eigen::Vector3d rate = map * vb;
+      a += alpha.cross(rho) + omega.cross(omega.cross(rho)) + 2.0 * omega.cross(rate) +
+           vb.dot(member.shortening[p] * vb) * axis;
+    }
+    total += m;
+    first_moment += m * rho;
+    net_force += m * a;
+    net_moment += m * rho.cross(a);
+    block_force.noalias() += m * (map.transpose() * a);
+    if (gravity_only) continue;
+    inertia += m * (rho.squaredNorm() * Eigen::Matrix3d::Identity() - rho * rho.transpose());
+    coupling.topRows<3>() += m * map;
+    coupling.bottomRows<3>().noalias() += m * (shapefn::cross_matrix(rho) * map);
+    block_mass.noalias() += m * (map.transpose() * map);
+  }
+  force.noalias() -= base.jacobian.topRows<3>().transpose() * net_force;
+  force.noalias() -= base.jacobian.bottomRows<3>().transpose() * net_moment;
+  force.segment(first, k) -= block_force;
+  if (gravity_only) return;
+  Eigen::Matrix<double, 6, 6> rigid;
+  const Eigen::Matrix3d s = shapefn::cross_matrix(first_moment);
+  rigid << total * Eigen::Matrix3d::Identity(), -s, s, inertia;
+  mass->noalias() += base.jacobian.transpose() * (rigid * base.jacobian);
+  const Eigen::MatrixXd cross = base.jacobian.transpose() * coupling;  // n × k
+  mass->middleCols(first, k) += cross;
+  mass->middleRows(first, k) += cross.transpose();
+  mass->block(first, first, k, k) += block_mass;
+}
+
 void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eigen::MatrixXd& mass,
                          Eigen::VectorXd& force, Jacobian& j) const {
   mass.setZero(n_, n_);
@@ -286,7 +362,7 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
     const PointMotion pm = point_motion(b.component, q, v, b.mass.cog, true, j);
     add_body(b.mass, pm.rotation, j, pm.bias);
   }
-  if (!carried_.bodies.empty()) {
+  if (!carried_.frames.empty()) {
     std::vector<FrameMotion> frames;
     carried_motions(q, v, frames);
     // The point masses (the tower's stations) in one product: their rows √m J_v stacked, and
@@ -318,6 +394,7 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
     }
     mass.noalias() += stacked.transpose() * stacked;
     force.noalias() -= stacked.transpose() * weighted;
+    for (const auto& m : carried_.members) add_member(m, frames[std::size_t(m.frame)], q, v, false, &mass, force);
   }
   if (const auto f = flexible_.mass.rows(); f > 0) {
     const int first = first_flexible_dof();
@@ -345,7 +422,7 @@ Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q) const {
   for (const auto& b : bodies_) {
     f -= b.mass.mass * gravity_ * jacobian(b.component, q, b.mass.cog).row(2).transpose();
   }
-  if (carried_.bodies.empty()) return f;
+  if (carried_.frames.empty()) return f;
   const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n_);
   std::vector<FrameMotion> frames;
   carried_motions(q, rest, frames);
@@ -354,6 +431,7 @@ Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q) const {
     const FrameMotion p = point_of(frame, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
     f -= b.mass.mass * gravity_ * p.jacobian.row(2).transpose();
   }
+  for (const auto& m : carried_.members) add_member(m, frames[std::size_t(m.frame)], q, rest, true, nullptr, f);
   return f;
 }
 
@@ -377,13 +455,23 @@ double Structure::potential_energy(const Eigen::VectorXd& q) const {
   const auto f = flexible_.stiffness.rows();
   const auto flexible = q.segment(first_flexible_dof(), f);
   e += 0.5 * flexible.dot(flexible_.stiffness * flexible);
-  if (carried_.bodies.empty()) return e;
+  if (carried_.frames.empty()) return e;
   std::vector<FrameMotion> frames;
   carried_motions(q, Eigen::VectorXd::Zero(n_), frames);
   for (const auto& b : carried_.bodies) {
     const FrameMotion& frame = frames[std::size_t(b.frame)];
     e += b.mass.mass * gravity_ *
          (frame.origin + frame.rotation * (b.mass.cog - carried_origins_[std::size_t(b.frame)])).z();
+  }
+  for (const auto& m : carried_.members) {
+    const FrameMotion& base = frames[std::size_t(m.frame)];
+    const Eigen::Index k = m.deflection.front().cols();
+    const auto qb = q.segment(hydro_dofs_ + m.first_dof, k);
+    for (std::size_t p = 0; p < m.masses.size(); ++p) {
+      const Eigen::Vector3d local =
+          m.rest[p] + m.deflection[p] * qb + 0.5 * qb.dot(m.shortening[p] * qb) * m.shortening_axis;
+      e += m.masses[p] * gravity_ * (base.origin + base.rotation * local).z();
+    }
   }
   if (const auto c = carried_.stiffness.rows(); c > 0) e += 0.5 * q.tail(c).dot(carried_.stiffness * q.tail(c));
   return e;
@@ -393,6 +481,9 @@ double Structure::total_mass() const {
   double m = 0.0;
   for (const auto& b : bodies_) m += b.mass.mass;
   for (const auto& b : carried_.bodies) m += b.mass.mass;
+  for (const auto& member : carried_.members) {
+    for (const double point : member.masses) m += point;
+  }
   return m;
 }
 

@@ -139,12 +139,16 @@ Superstructure turbine_superstructure(const TurbineConfig& t, double gravity) {
   if (planes.empty()) {
     s.frames.push_back(still_frame(kTowerTopFrame, -1, top, n));
   } else {
-    // The tower's distributed mass at 3 Gauss points in every interval between its stations, each
-    // a point mass on its own station frame.
+    // The tower's distributed mass at 3 Gauss points in every interval between its stations: a
+    // flexible member on the tower base, on the tower's DOFs (the first of ElastoDyn's order).
     const TowerStructure& tower = *d.tower_structure;
     const Beam beam = d.tower_beam(true, gravity);
     const double length = beam.length;
     s.frames.push_back(still_frame("tower base", -1, Eigen::Vector3d(0.0, 0.0, tower.base_height), n));
+    Eigen::Index tower_dofs = 0;
+    for (const auto& p : planes) tower_dofs += static_cast<Eigen::Index>(p.columns.size());
+    FlexibleMember member;
+    member.name = "tower";
     const meshes::GaussRule rule(3);
     const auto& stations = beam.stations;
     for (std::size_t k = 0; k + 1 < stations.size(); ++k) {
@@ -152,14 +156,14 @@ Superstructure turbine_superstructure(const TurbineConfig& t, double gravity) {
                    span = (stations[k + 1].fraction - stations[k].fraction) * length;
       for (std::size_t g = 0; g < rule.node.size(); ++g) {
         const double h = from + span * rule.node[g];
-        s.frames.push_back(tower_station(fmt::format("tower at {:.3f} m", h), h, length, planes, n));
-        meshes::MassProperties point;
-        point.mass = beam.mass_per_length(h) * span * rule.weight[g];
-        point.cog = Eigen::Vector3d(0.0, 0.0, tower.base_height + h);
-        point.inertia.setZero();
-        s.bodies.push_back({.name = "tower", .frame = static_cast<int>(s.frames.size()) - 1, .mass = point});
+        const CarriedFrame station = tower_station("", h, length, planes, n);
+        member.masses.push_back(beam.mass_per_length(h) * span * rule.weight[g]);
+        member.rest.push_back(station.offset);
+        member.deflection.push_back(station.translation.leftCols(tower_dofs));
+        member.shortening.push_back(station.shortening.topLeftCorner(tower_dofs, tower_dofs));
       }
     }
+    s.members.push_back(std::move(member));
     s.frames.push_back(tower_station(kTowerTopFrame, length, length, planes, n));
     top_frame = static_cast<int>(s.frames.size()) - 1;
   }
