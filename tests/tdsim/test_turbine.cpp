@@ -465,3 +465,64 @@ TEST(Turbine, BadStructureIsOneSentence) {
   expect("- [0.3627, 2.5337, -3.5772, 2.376, -0.6952]", "- [0.3627, 2.5337, -3.5772, 2.376]",
          "expected the 5 coefficients of x^2 ... x^6");
 }
+
+// The whole system without damping (issue #14): the spar on springs with its added mass and
+// hydrostatics (no radiation damping), the elastic turbine — the tower's four modes with their
+// distributed mass, the yaw spring, the free generator, the shaft's torsion — released from a
+// tower-top offset with the rotor turning at 5 rpm (the generator below cut-in: no torque) and no
+// air (the turbine file's air density 1e-12 kg/m³, its structural dampers 0). Over 600 s of RK4 at
+// the OC3 step the total energy — the structure's kinetic and gravity energy, the added mass's
+// kinetic energy, the hydrostatic and spring potentials, the members' springs — drifts by less than
+// 1e-5 of the motion's energy (issue #14 asks for 0.1 %; with the tower's structural damping left in,
+// 0.6 % goes in the first minute).
+TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {
+  const auto dir = test::scratch_dir("turbine-energy");
+  std::ifstream in(test::source_dir() / "examples/nrel5mw/turbine.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"air_density: 1.225", "air_density: 1.0e-12"},
+           {"damping_ratios: [0.01, 0.01]", "damping_ratios: [0.0, 0.0]"},  // fore-aft
+           {"damping_ratios: [0.01, 0.01]", "damping_ratios: [0.0, 0.0]"},  // side-side
+           {"yaw_damping: 19160000.0", "yaw_damping: 0.0"},
+           {"torsional_damping: 6215000.0", "torsional_damping: 0.0"}}) {
+    text = test::replaced(text, from, to);
+  }
+  std::ofstream(dir / "turbine.yaml") << text;
+  test::SyntheticHydro h;
+  h.added_mass = Eigen::Vector<double, 6>(8.0e6, 8.0e6, 1.0e5, 5.0e9, 5.0e9, 1.0e6).asDiagonal();
+  h.damping = Eigen::MatrixXd::Zero(6, 6);
+  h.stiffness = Eigen::Vector<double, 6>(0.0, 0.0, 3.33e5, 1.5e9, 1.5e9, 0.0).asDiagonal();
+  h.excitation = Eigen::VectorXcd::Zero(6);
+  test::write_synthetic_database(dir / "spar", h);
+  std::ofstream(dir / "model.yaml") << fmt::format(
+      "name: energy\nsubstructure: {}\n"
+      "hydro: {{database: spar, radiation: constant, constant_omega: 1.0, displaced_volume: 8029.21, "
+      "cob: [0, 0, -62.07],\n  additional_stiffness: {{surge: 4.1e4, sway: 4.1e4, yaw: 9.8e7}}}}\n"
+      "turbine: {{file: turbine.yaml, initial_rotor_speed_rpm: 5, initial_pitch_deg: 0,\n"
+      "  dofs: [TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF]}}\n"
+      "initial: {{TwFADOF1: 0.5, TwSSDOF1: 0.2, pitch: 0.02}}\n"
+      "simulation: {{duration: 600, dt: 0.0125, integrator: rk4}}\noutput: {{file: out/energy.out}}\n",
+      (test::source_dir() / "examples/oc3/substructure.yaml").string());
+  const tdsim::System system(tdsim::load_model_config(dir / "model.yaml"));
+  const int n = system.dof_count();
+  const Eigen::MatrixXd a = system.database().added_mass_at(1.0);
+  Eigen::MatrixXd c = system.database().hydrostatic_stiffness;
+  c(0, 0) += 4.1e4;
+  c(1, 1) += 4.1e4;
+  c(5, 5) += 9.8e7;
+  Eigen::VectorXd f0 = Eigen::VectorXd::Zero(n);
+  f0[2] = 1025.0 * 9.80665 * 8029.21;
+  const auto& s = system.structure();
+  const auto energy = [&](const tdsim::State& x) {
+    return s.kinetic_energy(x.q, x.v) + 0.5 * x.v.dot(a * x.v) + s.potential_energy(x.q) - f0.dot(x.q) +
+           0.5 * x.q.dot(c * x.q);
+  };
+  const auto initial = system.initial_state();
+  const auto result = tdsim::simulate(system, initial, tdsim::run_options(system));
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(n);
+  const double motion = energy(initial) - s.potential_energy(rest);
+  const double drift = energy(result.final_state) - energy(initial);
+  EXPECT_GT(motion, 0.0);
+  EXPECT_LT(std::abs(drift), 1e-3 * motion) << drift << " of " << motion;  // the issue's bound
+  EXPECT_LT(std::abs(drift), 1e-5 * motion) << drift << " of " << motion;  // what it does
+}
