@@ -6,7 +6,7 @@
 # its database and a regular-wave run with its frequency-domain response. Outputs go to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+SETUP_TARGETS="meshes_cli shapefn_cli bemgen_cli tdsim_cli" bash scripts/setup.sh  # the executables, not the tests
 mkdir -p out/windwec out/oc3
 build/bin/meshes build examples/windwec/substructure-pitching.yaml \
   -o out/windwec/pitching.gdf --vtk out/windwec/pitching.vtk

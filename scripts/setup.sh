@@ -25,5 +25,7 @@ fi
 
 build_type=${BUILD_TYPE:-Release}
 cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${CMAKE_ARGS:-} >/dev/null
-cmake --build build -j "$(nproc)"
+# SETUP_TARGETS (e.g. the demo's executables) builds only those; the default builds everything.
+read -r -a targets <<<"${SETUP_TARGETS:-all}"
+cmake --build build -j "$(nproc)" --target "${targets[@]}"
 echo "setup: built into build/ ($build_type); executables in build/bin/"
