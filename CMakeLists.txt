@@ -14,6 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SANITIZE "Build with AddressSanitizer, UndefinedBehaviorSanitizer and the libraries' assertions" OFF)
 option(BUILD_TESTING "Build the test suite" ON)
+option(FUZZ "Build the readers' libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -30,7 +31,15 @@ find_package(CGAL REQUIRED)
 
 # Warnings as errors on project code only; third-party headers come in as system includes.
 add_library(project_options INTERFACE)
-target_compile_options(project_options INTERFACE -Wall -Wextra -Werror)
+if(FUZZ)
+  # Coverage for libFuzzer and the sanitizers on all project code; clang's warnings are not GCC's,
+  # so they stay warnings here.
+  target_compile_options(project_options INTERFACE -Wall -Wextra -fsanitize=fuzzer-no-link,address,undefined
+                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(project_options INTERFACE -fsanitize=address,undefined)
+else()
+  target_compile_options(project_options INTERFACE -Wall -Wextra -Werror)
+endif()
 if(SANITIZE)
   # Every report is fatal (UBSan too), and Eigen's and libstdc++'s bounds assertions are on: build
   # it without NDEBUG (CMAKE_BUILD_TYPE=Debug). -O1 keeps the physics tests fast enough to run whole.
@@ -49,4 +58,6 @@ add_subdirectory(tdsim)
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)
+elseif(FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

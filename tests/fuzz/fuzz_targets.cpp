@@ -1,0 +1,90 @@
+// The readers' fuzz targets (fuzz_targets.hpp).
+#include "fuzz_targets.hpp"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "meshes/error.hpp"
+#include "meshes/mesh_io.hpp"
+#include "shapefn/modes_file.hpp"
+#include "tdsim/aero/aerodyn_files.hpp"
+#include "tdsim/hydro_database.hpp"
+#include "tdsim/model_config.hpp"
+#include "tdsim/mooring/mooring_file.hpp"
+#include "tdsim/turbine/turbine_definition.hpp"
+#include "tdsim/wind/bts_file.hpp"
+
+namespace fuzz {
+
+namespace {
+
+std::filesystem::path scratch() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("howiwaes-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+const std::filesystem::path source = SOURCE_DIR;
+
+/// A WAMIT database of the fuzzed file and the other two of tests/fuzz/database/small (two bodies,
+/// two periods and the infinite frequency, cut from the two-body example's).
+void wamit_with(const std::filesystem::path& file, const char* fuzzed) {
+  const auto prefix = file.parent_path() / "wamit";
+  for (const std::string extension : {".1", ".3", ".hst"}) {
+    const auto from = extension == fuzzed ? file : source / ("tests/fuzz/database/small" + extension);
+    std::filesystem::copy_file(from, prefix.string() + extension, std::filesystem::copy_options::overwrite_existing);
+  }
+  (void)tdsim::read_wamit(prefix, meshes::Water{.depth = 320.0});
+}
+
+/// The model file beside the cylinder's substructure file, which it may name.
+void model_file(const std::filesystem::path& file) {
+  std::filesystem::copy_file(source / "examples/cylinder/substructure.yaml", file.parent_path() / "substructure.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  (void)tdsim::load_model_config(file);
+}
+
+}  // namespace
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> all = {
+      {"gdf", ".gdf", [](const std::filesystem::path& f) { (void)meshes::read_gdf(f); }},
+      {"modes", ".modes", [](const std::filesystem::path& f) { (void)shapefn::read_modes(f); }},
+      {"wamit_1", ".1", [](const std::filesystem::path& f) { wamit_with(f, ".1"); }},
+      {"wamit_3", ".3", [](const std::filesystem::path& f) { wamit_with(f, ".3"); }},
+      {"wamit_hst", ".hst", [](const std::filesystem::path& f) { wamit_with(f, ".hst"); }},
+      {"bts", ".bts", [](const std::filesystem::path& f) { (void)tdsim::read_bts(f); }},
+      {"mooring_file", ".dat", [](const std::filesystem::path& f) { (void)tdsim::read_mooring_file(f, 320.0); }},
+      {"aerodyn_blade", ".dat", [](const std::filesystem::path& f) { (void)tdsim::aero::read_aerodyn_blade(f, 61.5); }},
+      {"aerodyn_airfoil", ".dat", [](const std::filesystem::path& f) { (void)tdsim::aero::read_aerodyn_airfoil(f); }},
+      {"turbine_file", ".yaml", [](const std::filesystem::path& f) { (void)tdsim::read_turbine_file(f); }},
+      {"model_file", ".yaml", model_file},
+  };
+  return all;
+}
+
+const Target& target(const std::string& name) {
+  for (const auto& t : targets()) {
+    if (t.name == name) return t;
+  }
+  throw std::invalid_argument("no fuzz target '" + name + "'");
+}
+
+bool run(const Target& target, const std::uint8_t* data, std::size_t size, std::string* refusal) {
+  const auto file = scratch() / (target.name + target.extension);
+  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  try {
+    target.read(file);
+    return true;
+  } catch (const meshes::Error& e) {  // the answer to bad input
+    if (refusal) *refusal = e.what();
+    return false;
+  }
+}
+
+}  // namespace fuzz
