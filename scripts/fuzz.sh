@@ -13,7 +13,7 @@ shift || true
 all=(gdf modes wamit_1 wamit_3 wamit_hst bts mooring_file aerodyn_blade aerodyn_airfoil turbine_file model_file)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all[@]}")
-BUILD_TYPE=Release bash scripts/setup.sh >/dev/null  # the packages
+SETUP_TARGETS=none bash scripts/setup.sh >/dev/null  # the packages
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is missing (apt-get install clang)" >&2; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DFUZZ=ON -DBUILD_TESTING=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
@@ -21,6 +21,7 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=
 failed=0
 for t in "${targets[@]}"; do
   work=build-fuzz/corpus/$t
+  rm -rf "build-fuzz/artifacts/$t"
   mkdir -p "$work" "build-fuzz/artifacts/$t"
   start=$(date +%s.%N)
   set +e
@@ -29,7 +30,7 @@ for t in "${targets[@]}"; do
     while IFS= read -r line; do printf '%s %s\n' "$(date +%s.%N)" "$line"; done >"build-fuzz/$t.log"
   status=${PIPESTATUS[0]}
   set -e
-  last_new=$(awk '/ NEW /{t=$1} END{print t}' "build-fuzz/$t.log")
+  last_new=$(awk '/#[0-9]+[ \t]+NEW/{t=$1} END{print t}' "build-fuzz/$t.log")
   runs=$(sed -n 's/.*stat::number_of_executed_units: *//p' "build-fuzz/$t.log")
   cov=$(grep -o 'cov: [0-9]*' "build-fuzz/$t.log" | tail -1)
   since=$(echo "${last_new:-$start} - $start" | bc)

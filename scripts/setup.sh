@@ -23,9 +23,11 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q "${missing[@]}"
 fi
 
+# SETUP_TARGETS (e.g. the demo's executables) builds only those, "none" nothing (the packages
+# only); the default builds everything.
+read -r -a targets <<<"${SETUP_TARGETS:-all}"
+[ "${targets[0]}" = none ] && { echo "setup: packages in place"; exit 0; }
 build_type=${BUILD_TYPE:-Release}
 cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${CMAKE_ARGS:-} >/dev/null
-# SETUP_TARGETS (e.g. the demo's executables) builds only those; the default builds everything.
-read -r -a targets <<<"${SETUP_TARGETS:-all}"
 cmake --build build -j "$(nproc)" --target "${targets[@]}"
 echo "setup: built into build/ ($build_type); executables in build/bin/"

@@ -98,7 +98,8 @@ ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& pat
           const auto kept = set_inside(walked.empty() ? "" : walked + ".");
           std::vector<std::string> dropped;
           for (const auto& entry : map) {
-            const auto name = entry.first.as<std::string>();
+            if (!entry.first.IsScalar()) continue;  // not a name: no key --set could keep
+            const auto name = entry.first.Scalar();
             if (std::find(kept.begin(), kept.end(), name) == kept.end()) dropped.push_back(name);
           }
           for (const auto& name : dropped) map.remove(name);
@@ -131,10 +132,16 @@ std::string ConfigNode::where() const {
 
 void ConfigNode::fail(const std::string& what) const { throw InputError(fmt::format("{}: {}", where(), what)); }
 
+std::string ConfigNode::key_name(const YAML::Node& key) const {
+  if (!key.IsScalar())
+    ConfigNode(key, source_, key_path_).fail(fmt::format("a key must be a name, got {}", describe(key)));
+  return key.Scalar();
+}
+
 void ConfigNode::allow_only(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
   for (const auto& entry : node_) {
-    const auto key = entry.first.as<std::string>();
+    const auto key = key_name(entry.first);
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
       ConfigNode at(entry.first, source_, key_path_);
       std::string list;
@@ -149,7 +156,7 @@ bool ConfigNode::has(const std::string& key) const { return node_.IsMap() && nod
 std::vector<std::string> ConfigNode::keys() const {
   if (!node_.IsMap()) fail(fmt::format("expected a map, got {}", describe(node_)));
   std::vector<std::string> keys;
-  for (const auto& entry : node_) keys.push_back(entry.first.as<std::string>());
+  for (const auto& entry : node_) keys.push_back(key_name(entry.first));
   return keys;
 }
 

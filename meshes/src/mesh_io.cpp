@@ -164,14 +164,15 @@ PanelMesh read_gdf(const std::filesystem::path& path, GdfHeader* header) {
   for (int k = 0; k < 2; ++k) {
     if (isx_isy[k] != 0.0 && isx_isy[k] != 1.0) reader.fail(2, "ISX and ISY must be 0 or 1");
   }
-  const auto panels = static_cast<std::size_t>(npan[0]);
   std::vector<double> values;
   std::vector<std::size_t> lines;
   reader.numbers_from(4, values, lines);
-  if (values.size() < 12 * panels) {
-    reader.fail(reader.line_count() - 1,
-                fmt::format("NPAN = {} needs {} coordinates, the file has {}", panels, 12 * panels, values.size()));
+  // Compared as doubles: an absurd NPAN is refused before it becomes a count.
+  if (static_cast<double>(values.size()) < 12.0 * npan[0]) {
+    reader.fail(reader.line_count() - 1, fmt::format("NPAN = {:.0f} needs {:.0f} coordinates, the file has {}", npan[0],
+                                                     12.0 * npan[0], values.size()));
   }
+  const auto panels = static_cast<std::size_t>(npan[0]);
   PanelMesh mesh;
   mesh.component_names = {path.stem().string()};
   mesh.symmetry.yz = isx_isy[0] == 1.0;

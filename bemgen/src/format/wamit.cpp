@@ -141,10 +141,15 @@ std::vector<Line> read_numbers(const std::filesystem::path& path, const std::str
   return lines;
 }
 
+/// The largest mode index read: every frequency's matrices are n × n (1,000 modes: 8 MB each), and
+/// no WAMIT run of a floating system comes near it (6 per body and the generalized modes).
+constexpr double kMaxModes = 1000.0;
+
 /// A WAMIT mode index (1-based) from a parsed field; returns it 0-based.
 int mode_index(double field, const std::filesystem::path& path, int line) {
-  if (field < 1.0 || field != std::floor(field) || field > 1e6) {
-    throw InputError(fmt::format("{}:{}: mode index {} is not a positive integer", path.string(), line, field));
+  if (field < 1.0 || field != std::floor(field) || field > kMaxModes) {
+    throw InputError(
+        fmt::format("{}:{}: mode index {} is not an integer from 1 to {:.0f}", path.string(), line, field, kMaxModes));
   }
   return static_cast<int>(field) - 1;
 }

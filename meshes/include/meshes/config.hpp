@@ -70,6 +70,8 @@ class ConfigNode {
   struct Source {
     std::filesystem::path file;
   };
+  /// A map key's text; InputError unless it is a scalar.
+  std::string key_name(const YAML::Node& key) const;
   ConfigNode(YAML::Node node, std::shared_ptr<const Source> source, std::string key_path);
 
   YAML::Node node_;

@@ -99,8 +99,9 @@ class Reader {
   int key_count(const std::string& key, int minimum) {
     const int line = peek().number;
     const double value = key_number(key);
-    if (value != std::floor(value) || value < minimum) {
-      fail(line, fmt::format("expected an integer >= {} for {}, found {}", minimum, key, value));
+    constexpr double most = 1e6;  // rows of a table or nodes of a blade: more is no AeroDyn file
+    if (value != std::floor(value) || value < minimum || value > most) {
+      fail(line, fmt::format("expected an integer from {} to {:.0f} for {}, found {}", minimum, most, key, value));
     }
     return static_cast<int>(value);
   }
@@ -214,6 +215,9 @@ std::vector<AeroDynBladeNode> read_aerodyn_blade(const std::filesystem::path& pa
     if (blade_length && v[0] > *blade_length * (1.0 + 1e-9)) {
       in.fail(line,
               fmt::format("BlSpn {} m is beyond the tip (blade length TipRad - HubRad = {} m)", v[0], *blade_length));
+    }
+    if (!(v[6] >= 1.0 && v[6] <= 1e6 && v[6] == std::floor(v[6]))) {
+      in.fail(line, fmt::format("expected BlAFID a positive integer (an airfoil's number), found {}", v[6]));
     }
     nodes.push_back({.span = v[0],
                      .curve_offset = v[1],

@@ -81,7 +81,7 @@ struct WamitTables {
 /// Reads <prefix>.1 and .hst and, when present, .3. Text lines before a file's first numbers (WAMIT's
 /// NUMHDR header) are skipped; Fortran D exponents are read. Errors: a missing .1 or .hst
 /// (meshes::IoError), and as meshes::InputError naming file:line and the expected layout: an
-/// unparsable line, NaN/Inf, a mode index that is not a positive integer, a period below −1 or
+/// unparsable line, NaN/Inf, a mode index that is not an integer from 1 to 1,000, a period below −1 or
 /// between −1 and 0, a finite period without B̄, a .1 without entries.
 WamitTables read_wamit_tables(const std::filesystem::path& prefix);
 
