@@ -11,6 +11,7 @@
 
 #include "meshes/error.hpp"
 #include "tdsim/integrators.hpp"
+#include "tdsim/structure/turbine_structure.hpp"
 
 namespace tdsim {
 
@@ -115,6 +116,20 @@ std::vector<Channel> output_channels(const System& system) {
         {id + "Dot", "m/s", fmt::format("rate of {}", mode), [dof](const Sample& s) { return s.state.v[dof]; }});
     c.push_back({id + "DDot", "m/s^2", fmt::format("second derivative of {}", mode),
                  [dof](const Sample& s) { return s.acceleration[dof]; }});
+  }
+  // The tower top's absolute acceleration in its own (deflected) axes, ElastoDyn's YawBrTAxp/Ayp:
+  // J q̈ + J̇ q̇ of the turbine's tower-top frame.
+  if (const int top = structure.superstructure().frame_index(kTowerTopFrame); top >= 0) {
+    for (const int axis : {0, 1}) {
+      c.push_back({axis == 0 ? "YawBrTAxp" : "YawBrTAyp", "m/s^2",
+                   fmt::format("tower-top acceleration along its {} axis (fore-aft, side-side), absolute",
+                               axis == 0 ? "x" : "y"),
+                   [top, axis](const Sample& s) {
+                     const FrameMotion m = s.system.structure().carried_motion(top, s.state.q, s.state.v);
+                     const Eigen::Vector3d a = m.jacobian.topRows<3>() * s.acceleration + m.bias.head<3>();
+                     return (m.rotation.transpose() * a)[axis];
+                   }});
+    }
   }
   const auto& declared = system.component_channels();
   for (std::size_t k = 0; k < declared.size(); ++k) {

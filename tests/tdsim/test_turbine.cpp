@@ -17,6 +17,7 @@
 #include "synthetic_database.hpp"
 #include "tdsim/aero/tower_influence.hpp"
 #include "tdsim/simulation.hpp"
+#include "tdsim/structure/turbine_structure.hpp"
 #include "tdsim/system.hpp"
 #include "tdsim/turbine/turbine.hpp"
 #include "tdsim/turbine/turbine_definition.hpp"
@@ -475,8 +476,12 @@ TEST(Turbine, BadStructureIsOneSentence) {
 // kinetic energy, the hydrostatic and spring potentials, the members' springs — drifts by less than
 // 1e-5 of the motion's energy (issue #14 asks for 0.1 %; with the tower's structural damping left in,
 // 0.6 % goes in the first minute).
-TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {
-  const auto dir = test::scratch_dir("turbine-energy");
+namespace {
+
+/// The spar on springs with its added mass and hydrostatics, no radiation damping, carrying the
+/// elastic turbine without air or dampers, released from a tower-top offset with the rotor at 5 rpm.
+tdsim::ModelConfig elastic_without_damping(const std::string& name, double duration) {
+  const auto dir = test::scratch_dir("turbine-" + name);
   std::ifstream in(test::source_dir() / "examples/nrel5mw/turbine.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
@@ -501,9 +506,15 @@ TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {
       "turbine: {{file: turbine.yaml, initial_rotor_speed_rpm: 5, initial_pitch_deg: 0,\n"
       "  dofs: [TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF]}}\n"
       "initial: {{TwFADOF1: 0.5, TwSSDOF1: 0.2, pitch: 0.02}}\n"
-      "simulation: {{duration: 600, dt: 0.0125, integrator: rk4}}\noutput: {{file: out/energy.out}}\n",
-      (test::source_dir() / "examples/oc3/substructure.yaml").string());
-  const tdsim::System system(tdsim::load_model_config(dir / "model.yaml"));
+      "simulation: {{duration: {}, dt: 0.0125, integrator: rk4}}\noutput: {{file: out/energy.out}}\n",
+      (test::source_dir() / "examples/oc3/substructure.yaml").string(), duration);
+  return tdsim::load_model_config(dir / "model.yaml");
+}
+
+}  // namespace
+
+TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {
+  const tdsim::System system(elastic_without_damping("energy", 600.0));
   const int n = system.dof_count();
   const Eigen::MatrixXd a = system.database().added_mass_at(1.0);
   Eigen::MatrixXd c = system.database().hydrostatic_stiffness;
@@ -525,4 +536,32 @@ TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {
   EXPECT_GT(motion, 0.0);
   EXPECT_LT(std::abs(drift), 1e-3 * motion) << drift << " of " << motion;  // the issue's bound
   EXPECT_LT(std::abs(drift), 1e-5 * motion) << drift << " of " << motion;  // what it does
+}
+
+// YawBrTAxp/Ayp (the tower top's absolute acceleration in its own axes, from J q̈ + J̇ q̇) against the
+// second differences of the tower top's positions along the run (every step, 12.5 ms) rotated into
+// the same axes: within 1 % of the swing's largest acceleration.
+TEST(Turbine, TowerTopAccelerationIsTheSecondDifferenceOfItsPositions) {
+  const tdsim::System system(elastic_without_damping("yawbr", 20.0));
+  auto options = tdsim::run_options(system);
+  options.output_dt = 0.0;
+  options.keep_dofs = true;
+  const auto r = tdsim::simulate(system, system.initial_state(), options);
+  const auto& s = system.structure();
+  const int top = s.superstructure().frame_index(tdsim::kTowerTopFrame);
+  std::size_t ax = 0, ay = 0;
+  while (r.channels.at(ax).name != "YawBrTAxp") ++ax;
+  while (r.channels.at(ay).name != "YawBrTAyp") ++ay;
+  const double h = 0.0125;
+  const Eigen::VectorXd rest = Eigen::VectorXd::Zero(system.dof_count());
+  const auto position = [&](std::size_t i) { return s.carried_motion(top, r.dofs[i], rest).origin; };
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t i = 1; i + 1 < r.rows.size(); i += 7) {
+    const Eigen::Vector3d a = (position(i + 1) - 2.0 * position(i) + position(i - 1)) / (h * h);
+    const Eigen::Vector3d local = s.carried_motion(top, r.dofs[i], rest).rotation.transpose() * a;
+    worst = std::max({worst, std::abs(local.x() - r.rows[i][ax]), std::abs(local.y() - r.rows[i][ay])});
+    largest = std::max({largest, std::abs(r.rows[i][ax]), std::abs(r.rows[i][ay])});
+  }
+  EXPECT_GT(largest, 0.1);  // m/s²: the tower swings
+  EXPECT_LT(worst, 0.01 * largest) << worst << " of " << largest;
 }
