@@ -176,7 +176,7 @@ class Structure {
   FlexibleModes flexible_;
   double gravity_;
   Superstructure carried_;
-  std::vector<LocalMotion> carried_motions_;        ///< per carried frame, on all DOFs
+  std::vector<LocalMotion> carried_motions_;        ///< per carried frame, on the superstructure's DOFs
   std::vector<Eigen::Vector3d> carried_origins_;    ///< per carried frame, at rest, platform axes
   std::vector<std::vector<JointAxis>> joint_axes_;  ///< per component
   std::vector<Eigen::Vector3d> joint_points_;       ///< per component, platform axes at rest
