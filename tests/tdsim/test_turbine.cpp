@@ -40,17 +40,25 @@ std::string nrel5mw_text() {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+/// A 6-mode database of constant diagonal added mass and hydrostatic stiffness, without radiation
+/// damping or exciting forces.
+void write_still_spar(const std::filesystem::path& prefix, const Eigen::Vector<double, 6>& added_mass,
+                      const Eigen::Vector<double, 6>& stiffness) {
+  test::SyntheticHydro h;
+  h.added_mass = added_mass.asDiagonal();
+  h.damping = Eigen::MatrixXd::Zero(6, 6);
+  h.stiffness = stiffness.asDiagonal();
+  h.excitation = Eigen::VectorXcd::Zero(6);
+  test::write_synthetic_database(prefix, h);
+}
+
 /// The OC3 spar held by stiff springs and dampers (a fixed base, to the turbine: offsets below 1e-4 m
 /// and 1e-4 rad under the rotor's thrust), with `extra` YAML appended.
 tdsim::ModelConfig fixed_base_model(const std::string& name, const std::string& extra,
                                     const std::vector<std::string>& overrides = {}) {
   const auto dir = test::scratch_dir("turbine-" + name);
-  test::SyntheticHydro h;
-  h.added_mass = 1e3 * Eigen::MatrixXd::Identity(6, 6);  // negligible beside 8e6 kg
-  h.damping = Eigen::MatrixXd::Zero(6, 6);
-  h.stiffness = Eigen::VectorXd::Zero(6).asDiagonal();
-  h.excitation = Eigen::VectorXcd::Zero(6);
-  test::write_synthetic_database(dir / "spar", h);
+  write_still_spar(dir / "spar", Eigen::Vector<double, 6>::Constant(1e3),  // negligible beside 8e6 kg
+                   Eigen::Vector<double, 6>::Zero());
   std::ofstream(dir / "model.yaml") << fmt::format(
       "name: {}\nsubstructure: {}\n"
       "attachments: [{{name: tower, mass: 249718, cog: [0, 0, 43.4], inertia: [1.5e9, 1.5e9, 1.0e7, 0, 0, 0]}}]\n"
@@ -493,21 +501,17 @@ tdsim::ModelConfig elastic_without_damping(const std::string& name, double durat
     text = test::replaced(text, from, to);
   }
   std::ofstream(dir / "turbine.yaml") << text;
-  test::SyntheticHydro h;
-  h.added_mass = Eigen::Vector<double, 6>(8.0e6, 8.0e6, 1.0e5, 5.0e9, 5.0e9, 1.0e6).asDiagonal();
-  h.damping = Eigen::MatrixXd::Zero(6, 6);
-  h.stiffness = Eigen::Vector<double, 6>(0.0, 0.0, 3.33e5, 1.5e9, 1.5e9, 0.0).asDiagonal();
-  h.excitation = Eigen::VectorXcd::Zero(6);
-  test::write_synthetic_database(dir / "spar", h);
+  write_still_spar(dir / "spar", Eigen::Vector<double, 6>(8.0e6, 8.0e6, 1.0e5, 5.0e9, 5.0e9, 1.0e6),
+                   Eigen::Vector<double, 6>(0.0, 0.0, 3.33e5, 1.5e9, 1.5e9, 0.0));
   std::ofstream(dir / "model.yaml") << fmt::format(
-      "name: energy\nsubstructure: {}\n"
+      "name: {}\nsubstructure: {}\n"
       "hydro: {{database: spar, radiation: constant, constant_omega: 1.0, displaced_volume: 8029.21, "
       "cob: [0, 0, -62.07],\n  additional_stiffness: {{surge: 4.1e4, sway: 4.1e4, yaw: 9.8e7}}}}\n"
       "turbine: {{file: turbine.yaml, initial_rotor_speed_rpm: 5, initial_pitch_deg: 0,\n"
       "  dofs: [TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF]}}\n"
       "initial: {{TwFADOF1: 0.5, TwSSDOF1: 0.2, pitch: 0.02}}\n"
-      "simulation: {{duration: {}, dt: 0.0125, integrator: rk4}}\noutput: {{file: out/energy.out}}\n",
-      (test::source_dir() / "examples/oc3/substructure.yaml").string(), duration);
+      "simulation: {{duration: {}, dt: 0.0125, integrator: rk4}}\noutput: {{file: out/{}.out}}\n",
+      name, (test::source_dir() / "examples/oc3/substructure.yaml").string(), duration, name);
   return tdsim::load_model_config(dir / "model.yaml");
 }
 

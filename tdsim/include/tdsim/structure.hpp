@@ -91,6 +91,8 @@ class Structure {
   /// surge … yaw, the joints' modes (shapefn's names), the flexible modes, the superstructure's DOFs.
   const std::vector<std::string>& dof_names() const { return dof_names_; }
   bool dof_is_rotation(int dof) const;
+  /// Index of a DOF by name, or −1 when there is none.
+  int find_dof(const std::string& name) const;
   /// Index of a DOF by name; an unknown one is an InputError at `where`.
   int dof_index(const std::string& name, const std::string& where) const;
   /// The WECs: the components on joints of their own, in component order (WEC1, WEC2, …), with their DOFs.

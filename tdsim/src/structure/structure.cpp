@@ -126,9 +126,13 @@ bool Structure::dof_is_rotation(int dof) const {
   return modes_[static_cast<std::size_t>(dof - 6)].kind == shapefn::ModeKind::Rotation;
 }
 
-int Structure::dof_index(const std::string& name, const std::string& where) const {
+int Structure::find_dof(const std::string& name) const {
   const auto it = std::find(dof_names_.begin(), dof_names_.end(), name);
-  if (it != dof_names_.end()) return static_cast<int>(it - dof_names_.begin());
+  return it == dof_names_.end() ? -1 : static_cast<int>(it - dof_names_.begin());
+}
+
+int Structure::dof_index(const std::string& name, const std::string& where) const {
+  if (const int dof = find_dof(name); dof >= 0) return dof;
   throw meshes::InputError(
       fmt::format("{}: unknown DOF '{}' (expected one of: {})", where, name, fmt::join(dof_names_, ", ")));
 }
@@ -301,16 +305,17 @@ void Structure::add_member(const FlexibleMember& member, const FrameMotion& base
   Eigen::MatrixXd block_mass = Eigen::MatrixXd::Zero(k, k);
   Eigen::VectorXd block_force = Eigen::VectorXd::Zero(k);
   Eigen::Matrix<double, 3, Eigen::Dynamic> map(3, k);
+  Eigen::VectorXd sq(k), sv(k);  // S q and S q̇ of a point, reused
   for (std::size_t p = 0; p < member.masses.size(); ++p) {
     const double m = member.masses[p];
-    const Eigen::VectorXd sq = member.shortening[p] * qb;
+    sq.noalias() = member.shortening[p] * qb;
     const Eigen::Vector3d rho = rotation * (member.rest[p] + member.deflection[p] * qb) + 0.5 * qb.dot(sq) * axis;
     map.noalias() = rotation * member.deflection[p] + axis * sq.transpose();  // R B̃
     Eigen::Vector3d a = origin_acceleration;
     if (!gravity_only) {
       const Eigen::Vector3d rate = map * vb;
-      a += alpha.cross(rho) + omega.cross(omega.cross(rho)) + 2.0 * omega.cross(rate) +
-           vb.dot(member.shortening[p] * vb) * axis;
+      sv.noalias() = member.shortening[p] * vb;
+      a += alpha.cross(rho) + omega.cross(omega.cross(rho)) + 2.0 * omega.cross(rate) + vb.dot(sv) * axis;
     }
     total += m;
     first_moment += m * rho;
@@ -348,7 +353,7 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
     Eigen::Matrix<double, 6, 1> inertial;  // what the body's momentum balance needs besides J q̈, gravity included
     inertial.head<3>() = body.mass * (bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
     mass.noalias() += body.mass * jb.topRows<3>().transpose() * jb.topRows<3>();
-    if (body.inertia.isZero(0.0)) {  // a point mass (a tower station)
+    if (body.inertia.isZero(0.0)) {  // a point mass
       force.noalias() -= jb.topRows<3>().transpose() * inertial.head<3>();
       return;
     }
@@ -365,35 +370,11 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
   if (!carried_.frames.empty()) {
     std::vector<FrameMotion> frames;
     carried_motions(q, v, frames);
-    // The point masses (the tower's stations) in one product: their rows √m J_v stacked, and
-    // √m (J̇ v + g).
-    Eigen::Index rows = 0;
-    for (const auto& b : carried_.bodies) rows += b.mass.inertia.isZero(0.0) ? 3 : 0;
-    Eigen::MatrixXd stacked(rows, n_);
-    Eigen::VectorXd weighted(rows);
-    rows = 0;
     for (const auto& b : carried_.bodies) {
       const FrameMotion& f = frames[std::size_t(b.frame)];
-      const Eigen::Vector3d local = b.mass.cog - carried_origins_[std::size_t(b.frame)];
-      if (!b.mass.inertia.isZero(0.0)) {
-        const FrameMotion p = point_of(f, local);
-        add_body(b.mass, f.rotation, p.jacobian, p.bias);
-        continue;
-      }
-      const double root = std::sqrt(b.mass.mass);
-      const auto add_point = [&](const FrameMotion& p) {
-        stacked.middleRows(rows, 3) = root * p.jacobian.topRows<3>();
-        weighted.segment<3>(rows) = root * (p.bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
-      };
-      if (local.isZero(0.0)) {
-        add_point(f);
-      } else {
-        add_point(point_of(f, local));
-      }
-      rows += 3;
+      const FrameMotion p = point_of(f, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
+      add_body(b.mass, f.rotation, p.jacobian, p.bias);
     }
-    mass.noalias() += stacked.transpose() * stacked;
-    force.noalias() -= stacked.transpose() * weighted;
     for (const auto& m : carried_.members) add_member(m, frames[std::size_t(m.frame)], q, v, false, &mass, force);
   }
   if (const auto f = flexible_.mass.rows(); f > 0) {

@@ -71,6 +71,16 @@ CarriedFrame tower_station(const std::string& name, double height, double length
 
 }  // namespace
 
+RotorAtRest rotor_at_rest(const TurbineConfig& t) {
+  const TurbineDefinition& d = *t.definition;
+  const Eigen::Matrix3d yaw = Eigen::AngleAxisd(t.nacelle_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d x = yaw * d.shaft_axis(), z = yaw * d.rotor_up();
+  RotorAtRest r;
+  r.frame << x, z.cross(x), z;
+  r.apex = Eigen::Vector3d(0.0, 0.0, d.tower_top_height()) + yaw * d.apex();
+  return r;
+}
+
 Superstructure turbine_superstructure(const TurbineConfig& t, double gravity) {
   const TurbineDefinition& d = *t.definition;
   Superstructure s;
@@ -185,7 +195,8 @@ Superstructure turbine_superstructure(const TurbineConfig& t, double gravity) {
   if (const int c = column("YawDOF"); c >= 0) nacelle.rotation.col(c) = Eigen::Vector3d::UnitZ();
   s.frames.push_back(nacelle);
   const int nacelle_frame = static_cast<int>(s.frames.size()) - 1;
-  const Eigen::Vector3d apex = yaw * d.apex(), axis = yaw * d.shaft_axis();
+  const RotorAtRest rest = rotor_at_rest(t);
+  const Eigen::Vector3d apex = rest.apex - top, axis = rest.frame.col(0);  // from the tower top
   CarriedFrame rotor = still_frame(kRotorFrame, nacelle_frame, apex, n);
   CarriedFrame generator = still_frame("generator", nacelle_frame, apex, n);
   if (const int c = column("GenDOF"); c >= 0) {
@@ -199,16 +210,13 @@ Superstructure turbine_superstructure(const TurbineConfig& t, double gravity) {
   nacelle_mass.cog = top + yaw * nacelle_mass.cog;
   nacelle_mass.inertia = yaw * nacelle_mass.inertia * yaw.transpose();
   s.bodies.push_back({.name = "nacelle", .frame = nacelle_frame, .mass = nacelle_mass});
-  const Eigen::Vector3d z = yaw * d.rotor_up();
-  Eigen::Matrix3d frame;  // the rotor frame: shaft downwind, y, up in the shaft's vertical plane
-  frame << axis, z.cross(axis), z;
   meshes::MassProperties rotor_mass = d.rotor_mass_in_rotor_frame();
-  rotor_mass.cog = top + apex + frame * rotor_mass.cog;
-  rotor_mass.inertia = frame * rotor_mass.inertia * frame.transpose();
+  rotor_mass.cog = rest.apex + rest.frame * rotor_mass.cog;
+  rotor_mass.inertia = rest.frame * rotor_mass.inertia * rest.frame.transpose();
   s.bodies.push_back({.name = "rotor", .frame = nacelle_frame + 1, .mass = rotor_mass});
   meshes::MassProperties generator_mass;
   generator_mass.mass = 0.0;
-  generator_mass.cog = top + apex;
+  generator_mass.cog = rest.apex;
   generator_mass.inertia = d.generator_inertia * axis * axis.transpose();
   s.bodies.push_back({.name = "generator", .frame = nacelle_frame + 2, .mass = generator_mass});
   return s;

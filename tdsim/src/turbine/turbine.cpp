@@ -21,28 +21,6 @@ constexpr double pi = std::numbers::pi;
 constexpr double rpm = 60.0 / (2.0 * pi);
 constexpr double degrees = 180.0 / pi;
 
-/// Nacelle axes to platform axes at rest: the nacelle's yaw about the vertical.
-Eigen::Matrix3d nacelle_rotation(const TurbineConfig& t) {
-  return Eigen::AngleAxisd(t.nacelle_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
-Eigen::Vector3d yaw_bearing(const TurbineConfig& t) {
-  return Eigen::Vector3d(0.0, 0.0, t.definition->tower_top_height());
-}
-
-/// The rotor frame (columns: shaft downwind, y, up in the shaft's vertical plane), platform axes.
-Eigen::Matrix3d rotor_frame(const TurbineConfig& t) {
-  const Eigen::Matrix3d n = nacelle_rotation(t);
-  const Eigen::Vector3d x = n * t.definition->shaft_axis(), z = n * t.definition->rotor_up();
-  Eigen::Matrix3d frame;
-  frame << x, z.cross(x), z;
-  return frame;
-}
-
-Eigen::Vector3d apex_at_rest(const TurbineConfig& t) {
-  return yaw_bearing(t) + nacelle_rotation(t) * t.definition->apex();
-}
-
 }  // namespace
 
 Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::shared_ptr<const WindField> wind,
@@ -56,16 +34,11 @@ Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::s
       step_(step) {
   const TurbineDefinition& d = *config.definition;
   const aero::Rotor& rotor = d.rotor;
-  const auto index = [&](const char* name) {
-    const auto& names = structure.dof_names();
-    const auto it = std::find(names.begin(), names.end(), name);
-    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-  };
-  generator_ = index("GenDOF");
-  drivetrain_ = index("DrTrDOF");
-  yaw_ = index("YawDOF");
-  fore_aft_ = {index("TwFADOF1"), index("TwFADOF2")};
-  side_side_ = {index("TwSSDOF1"), index("TwSSDOF2")};
+  generator_ = structure.find_dof("GenDOF");
+  drivetrain_ = structure.find_dof("DrTrDOF");
+  yaw_ = structure.find_dof("YawDOF");
+  fore_aft_ = {structure.find_dof("TwFADOF1"), structure.find_dof("TwFADOF2")};
+  side_side_ = {structure.find_dof("TwSSDOF1"), structure.find_dof("TwSSDOF2")};
   rotor_frame_ = structure.superstructure().frame_index(kRotorFrame);
   if (rotor_frame_ < 0) {
     throw meshes::InputError(
@@ -75,8 +48,9 @@ Turbine::Turbine(const Structure& structure, const TurbineConfig& config, std::s
     throw meshes::InputError(fmt::format("{}: {} blades, but the controllers' interface has 3 pitch demands",
                                          d.file.string(), rotor.blade_count));
   }
-  const Eigen::Matrix3d frame = rotor_frame(config);
-  apex_rest_ = apex_at_rest(config);
+  const RotorAtRest rest = rotor_at_rest(config);
+  const Eigen::Matrix3d& frame = rest.frame;
+  apex_rest_ = rest.apex;
   shaft_rest_ = frame.col(0);
   hub_rest_ = apex_rest_;
   const double cone_c = std::cos(rotor.precone), cone_s = std::sin(rotor.precone);
@@ -136,6 +110,8 @@ double Turbine::rotor_azimuth(const Eigen::VectorXd& q) const {
   return (generator_ < 0 ? 0.0 : q[generator_]) + (drivetrain_ < 0 ? 0.0 : q[drivetrain_]);
 }
 
+double Turbine::nacelle_yaw(const Eigen::VectorXd& q) const { return config_.nacelle_yaw + (yaw_ < 0 ? 0.0 : q[yaw_]); }
+
 double Turbine::rotor_speed(const Eigen::VectorXd& v) const {
   return generator_speed(v) + (drivetrain_ < 0 ? 0.0 : v[drivetrain_]);
 }
@@ -153,7 +129,7 @@ ControllerInputs Turbine::measure(const Context& c, const Held& held) const {
   in.electrical_power = efficiency_ * held.demand.generator_torque * generator;
   in.hub_wind_speed = std::hypot(hub_wind.x(), hub_wind.y());
   in.azimuth = std::fmod(std::fmod(rotor_azimuth(c.q), 2.0 * pi) + 2.0 * pi, 2.0 * pi);
-  in.nacelle_yaw = config_.nacelle_yaw + (yaw_ < 0 ? 0.0 : c.q[yaw_]);
+  in.nacelle_yaw = nacelle_yaw(c.q);
   return in;
 }
 
@@ -189,6 +165,8 @@ Turbine::Aero Turbine::aerodynamics(const Context& c, const Held& held, Solve so
   Aero a;
   a.axis = body * shaft_rest_;
   a.apex = rotor_motion.origin;
+  // J v, not the frame's composed velocity: at rest it is exactly zero (the composed one can carry
+  // round-off, which in still air would give the wake an arbitrary skew).
   const Eigen::Vector3d apex_velocity = rotor_motion.jacobian.topRows<3>() * c.v;
   const Eigen::Vector3d omega = rotor_motion.jacobian.bottomRows<3>() * c.v;
   a.apex_jacobian = std::move(rotor_motion.jacobian);
@@ -370,7 +348,7 @@ void Turbine::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const
   values[k++] = generator * rpm;
   values[k++] = h.demand.generator_torque / 1000.0;
   values[k++] = efficiency_ * h.demand.generator_torque * generator / 1000.0;
-  values[k++] = (config_.nacelle_yaw + (yaw_ < 0 ? 0.0 : c.q[yaw_])) * degrees;
+  values[k++] = nacelle_yaw(c.q) * degrees;
   const auto sum = [&](const std::array<int, 2>& dofs) {
     return (dofs[0] < 0 ? 0.0 : c.q[dofs[0]]) + (dofs[1] < 0 ? 0.0 : c.q[dofs[1]]);
   };

@@ -18,6 +18,14 @@ inline constexpr const char* kTowerTopFrame = "tower top";
 inline constexpr const char* kNacelleFrame = "nacelle";
 inline constexpr const char* kRotorFrame = "rotor";
 
+/// The rotor frame at rest (columns: the shaft downwind, y, up in the shaft's vertical plane) and
+/// the apex, platform axes: the nacelle yawed by the model's fixed yaw on the tower top.
+struct RotorAtRest {
+  Eigen::Matrix3d frame;
+  Eigen::Vector3d apex;
+};
+RotorAtRest rotor_at_rest(const TurbineConfig& turbine);
+
 /// The superstructure of `turbine` under `gravity` (m/s², for the tower's beam modes). InputError
 /// when a tower DOF is enabled without the file's tower.structure (or its ElastoDyn shapes), or the
 /// drivetrain's or yaw's DOF without its spring.

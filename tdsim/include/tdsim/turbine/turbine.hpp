@@ -80,6 +80,8 @@ class Turbine final : public Component {
   /// The loads at `c`: the last update's when `c` is its state, else the held induction's (or solved).
   Aero loads_at(const Context& c, const Held& held) const;
 
+  /// The nacelle's yaw (rad): the model's fixed angle plus YawDOF.
+  double nacelle_yaw(const Eigen::VectorXd& q) const;
   /// The rotor's azimuth (rad) and speed (rad/s): the generator's plus the drivetrain's twist.
   double rotor_azimuth(const Eigen::VectorXd& q) const;
   double rotor_speed(const Eigen::VectorXd& v) const;
