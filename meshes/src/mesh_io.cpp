@@ -169,7 +169,7 @@ PanelMesh read_gdf(const std::filesystem::path& path, GdfHeader* header) {
   reader.numbers_from(4, values, lines);
   // Compared as doubles: an absurd NPAN is refused before it becomes a count.
   if (static_cast<double>(values.size()) < 12.0 * npan[0]) {
-    reader.fail(reader.line_count() - 1, fmt::format("NPAN = {:.0f} needs {:.0f} coordinates, the file has {}", npan[0],
+    reader.fail(reader.line_count() - 1, fmt::format("NPAN = {:g} needs {:g} coordinates, the file has {}", npan[0],
                                                      12.0 * npan[0], values.size()));
   }
   const auto panels = static_cast<std::size_t>(npan[0]);
