@@ -28,7 +28,12 @@ Eigen::VectorXcd response_amplitude(const System& system, double omega, const Ei
   const std::complex<double> i(0.0, 1.0);
   const Eigen::MatrixXcd impedance = (-omega * omega * m.mass + m.stiffness).cast<std::complex<double>>() +
                                      i * omega * m.damping.cast<std::complex<double>>();
-  return impedance.partialPivLu().solve(m.excitation);
+  const auto& free = system.free_dofs();  // a fixed base's platform: held
+  Eigen::VectorXcd response = Eigen::VectorXcd::Zero(system.dof_count());
+  const Eigen::VectorXcd moving =
+      Eigen::MatrixXcd(impedance(free, free)).partialPivLu().solve(Eigen::VectorXcd(m.excitation(free)));
+  response(free) = moving;
+  return response;
 }
 
 namespace {
@@ -38,8 +43,10 @@ namespace {
 /// chosen by a column-pivoted QR of the null basis.
 std::vector<int> unrestrained_dofs(const System& system) {
   const LinearModel m = system.linearize(0.0);
-  const Eigen::VectorXd scale = m.mass.diagonal().cwiseAbs().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd k = scale.asDiagonal() * (0.5 * (m.stiffness + m.stiffness.transpose())) * scale.asDiagonal();
+  const auto& free = system.free_dofs();
+  const Eigen::VectorXd scale = m.mass.diagonal()(free).cwiseAbs().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd stiffness = m.stiffness(free, free);
+  const Eigen::MatrixXd k = scale.asDiagonal() * (0.5 * (stiffness + stiffness.transpose())) * scale.asDiagonal();
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(k);
   const double largest = solver.eigenvalues().cwiseAbs().maxCoeff();
   std::vector<Eigen::Index> null;
@@ -50,7 +57,8 @@ std::vector<int> unrestrained_dofs(const System& system) {
   const Eigen::MatrixXd basis = solver.eigenvectors()(Eigen::all, null).transpose();
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(basis);
   std::vector<int> dofs;
-  for (std::size_t i = 0; i < null.size(); ++i) dofs.push_back(qr.colsPermutation().indices()[Eigen::Index(i)]);
+  for (std::size_t i = 0; i < null.size(); ++i)
+    dofs.push_back(free[std::size_t(qr.colsPermutation().indices()[Eigen::Index(i)])]);
   std::sort(dofs.begin(), dofs.end());
   return dofs;
 }
@@ -84,7 +92,7 @@ StaticResult static_equilibrium(const System& system) {
   // those DOFs are held at 0 and the others solved for.
   r.unrestrained = unrestrained_dofs(system);
   std::vector<int> solved;
-  for (int k = 0; k < n; ++k) {
+  for (const int k : system.free_dofs()) {
     if (std::find(r.unrestrained.begin(), r.unrestrained.end(), k) == r.unrestrained.end()) solved.push_back(k);
   }
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
@@ -172,7 +180,9 @@ DecayResult analyse_decay(const std::vector<double>& time, const std::vector<dou
 }
 
 std::vector<EigenMode> eigen_analysis(const System& system) {
-  const int n = system.dof_count();
+  // The modes of the free DOFs (a fixed base holds the platform's); their shapes are 0 on the held.
+  const auto& free = system.free_dofs();
+  const int n = static_cast<int>(free.size());
   struct Modes {
     Eigen::VectorXd omega;   ///< rad/s (0 for λ ≤ 0)
     Eigen::VectorXd lambda;  ///< ω², rad²/s², signed
@@ -182,13 +192,14 @@ std::vector<EigenMode> eigen_analysis(const System& system) {
   const Eigen::VectorXd about = linearisation_point(system);
   const auto modes_at = [&](double omega) {
     const LinearModel m = system.linearize(omega, about);
-    const Eigen::EigenSolver<Eigen::MatrixXd> solver(m.mass.lu().solve(m.stiffness));
-    Modes out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(n, n), m.mass};
+    const Eigen::MatrixXd mass = m.mass(free, free);
+    const Eigen::EigenSolver<Eigen::MatrixXd> solver(mass.lu().solve(Eigen::MatrixXd(m.stiffness(free, free))));
+    Modes out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(n, n), mass};
     for (int k = 0; k < n; ++k) {
       out.lambda[k] = solver.eigenvalues()[k].real();
       out.omega[k] = std::sqrt(std::max(0.0, out.lambda[k]));
       const Eigen::VectorXd shape = solver.eigenvectors().col(k).real();
-      out.shapes.col(k) = shape / std::sqrt(std::max(shape.dot(m.mass * shape), 1e-300));
+      out.shapes.col(k) = shape / std::sqrt(std::max(shape.dot(mass * shape), 1e-300));
     }
     return out;
   };
@@ -252,7 +263,8 @@ std::vector<EigenMode> eigen_analysis(const System& system) {
   std::vector<EigenMode> result;
   for (int k = 0; k < n; ++k) {
     const double lambda = lambdas[static_cast<std::size_t>(k)];
-    const Eigen::VectorXd& shape = shapes[static_cast<std::size_t>(k)];
+    Eigen::VectorXd shape = Eigen::VectorXd::Zero(system.dof_count());
+    shape(free) = shapes[static_cast<std::size_t>(k)];
     EigenMode mode;
     mode.omega_squared = lambda;
     if (std::abs(lambda) <= 1e-8 * std::abs(largest)) {

@@ -98,9 +98,11 @@ Components build_components(const ModelConfig& config, const Structure& structur
                             std::vector<std::string>& notes) {
   const int n = structure.dof_count();
   Components list;
-  list.push_back(std::make_unique<WaveExcitation>(waves, database));
-  list.push_back(std::make_unique<Hydrostatics>(static_buoyancy, database.hydrostatic_stiffness));
-  list.push_back(build_radiation(config, database, notes));
+  if (config.base == Base::Floating) {
+    list.push_back(std::make_unique<WaveExcitation>(waves, database));
+    list.push_back(std::make_unique<Hydrostatics>(static_buoyancy, database.hydrostatic_stiffness));
+    list.push_back(build_radiation(config, database, notes));
+  }
 
   const Eigen::MatrixXd stiffness = resolve_matrix(structure, config.hydro.additional_stiffness);
   const Eigen::MatrixXd damping = resolve_matrix(structure, config.hydro.additional_damping);

@@ -181,7 +181,7 @@ int run_static(const Common& c, bool solve) {
     meshes::JsonWriter j;
     j.begin_object().field("solved", solve).field("iterations", r.iterations).field("residual", r.residual);
     j.key("offsets").begin_object();
-    for (int k = 0; k < system.dof_count(); ++k) j.field(system.dof_names()[k], user_units(system, k, r.offsets[k]));
+    for (const int k : system.free_dofs()) j.field(system.dof_names()[k], user_units(system, k, r.offsets[k]));
     j.end_object().field("angle_unit", "deg").key("unrestrained").begin_object();
     for (std::size_t i = 0; i < r.unrestrained.size(); ++i)
       j.field(system.dof_names()[std::size_t(r.unrestrained[i])], r.unrestrained_force[i]);
@@ -196,7 +196,8 @@ int run_static(const Common& c, bool solve) {
   } else {
     fmt::print("at the initial offsets (not solved):\n");
   }
-  for (int k = 0; k < system.dof_count(); ++k) {
+  if (system.config().base == tdsim::Base::Fixed) fmt::print("  (base: fixed: surge … yaw held at 0)\n");
+  for (const int k : system.free_dofs()) {
     const auto held = std::find(r.unrestrained.begin(), r.unrestrained.end(), k);
     if (held == r.unrestrained.end()) {
       fmt::print("  {:>10} {:14.6g} {}\n", system.dof_names()[k], user_units(system, k, r.offsets[k]),
@@ -223,10 +224,12 @@ int run_decay(const Common& c, const std::string& dof, double offset, double dur
   print_notes(probe, c.quiet);
   std::vector<int> dofs;
   if (all) {
-    for (int k = 0; k < probe.dof_count(); ++k) dofs.push_back(k);
+    dofs = probe.free_dofs();
   } else {
     if (dof.empty()) throw meshes::InputError("decay needs --dof <name> or --all");
     dofs.push_back(probe.dof_index(dof, "--dof"));
+    if (probe.held(dofs.back()))
+      throw meshes::InputError(fmt::format("--dof {}: the base is fixed (base: fixed), its DOFs are held", dof));
   }
   meshes::JsonWriter j;
   j.begin_object();
@@ -268,7 +271,10 @@ int run_eig(const Common& c) {
   const auto modes = tdsim::eigen_analysis(system);
   meshes::JsonWriter j;
   j.begin_object().key("modes").begin_array();
-  if (!c.json) fmt::print("undamped modes of (M + A(ω), C), shapes over {}:\n", fmt::join(system.dof_names(), ", "));
+  // The shapes over the DOFs that move (a fixed base holds the platform's).
+  std::vector<std::string> names;
+  for (const int k : system.free_dofs()) names.push_back(system.dof_names()[std::size_t(k)]);
+  if (!c.json) fmt::print("undamped modes of (M + A(ω), C), shapes over {}:\n", fmt::join(names, ", "));
   // Modes are numbered: two may be dominated by one DOF (a float and its spar both heaving).
   for (std::size_t k = 0; k < modes.size(); ++k) {
     const auto& m = modes[k];
@@ -277,11 +283,12 @@ int run_eig(const Common& c) {
     if (c.json) {
       j.begin_object().field("mode", static_cast<int>(k + 1)).field("period", m.period).field("omega", m.omega);
       j.field("dominant", name).field("kind", tdsim::kind_name(m.kind)).field("omega_squared", m.omega_squared);
-      j.field("shape", std::vector<double>(m.shape.data(), m.shape.data() + m.shape.size())).end_object();
+      const Eigen::VectorXd moving = m.shape(system.free_dofs());
+      j.field("shape", std::vector<double>(moving.data(), moving.data() + moving.size())).end_object();
       continue;
     }
     std::vector<std::string> shape;
-    for (int i = 0; i < m.shape.size(); ++i) shape.push_back(fmt::format("{:.3g}", m.shape[i]));
+    for (const int i : system.free_dofs()) shape.push_back(fmt::format("{:.3g}", m.shape[i]));
     std::string what;
     if (m.kind == Kind::Oscillating) {
       what = fmt::format("T = {:9.4f} s  ω = {:.5f} rad/s", m.period, m.omega);
@@ -293,13 +300,16 @@ int run_eig(const Common& c) {
     }
     fmt::print("{:3d} {:>10}: {}  shape [{}]\n", k + 1, name, what, fmt::join(shape, ", "));
   }
-  j.end_array().field("dofs", fmt::format("{}", fmt::join(system.dof_names(), " "))).end_object();
+  j.end_array().field("dofs", fmt::format("{}", fmt::join(names, " "))).end_object();
   if (c.json) fmt::print("{}\n", j.str());
   return 0;
 }
 
 int run_rao(const Common& c, const std::vector<double>& periods) {
   const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+  if (system.config().base == tdsim::Base::Fixed)
+    throw meshes::InputError(
+        fmt::format("{}: rao is the response to waves; a fixed base (base: fixed) has no sea", c.model));
   print_notes(system, c.quiet);
   meshes::JsonWriter j;
   const Eigen::VectorXd about = tdsim::linearisation_point(system);

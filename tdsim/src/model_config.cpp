@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -562,16 +563,46 @@ TurbineConfig parse_turbine(const ConfigNode& node) {
   return t;
 }
 
+/// What a fixed base stands on: one component at the origin, massless (its DOFs are held), in air.
+meshes::Substructure ground(const std::filesystem::path& model) {
+  meshes::Substructure g;
+  g.name = "ground";
+  g.file = model;
+  g.water.depth = std::numeric_limits<double>::infinity();
+  meshes::Component c;
+  c.name = "ground";
+  c.mass = meshes::MassProperties{};
+  c.where = model.string();
+  g.components.push_back(std::move(c));
+  return g;
+}
+
 }  // namespace
 
 ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
   const auto root = ConfigNode::load_file_with_overrides(path, overrides);
-  root.allow_only({"name", "substructure", "water", "attachments", "structure", "hydro", "pto", "mooring", "waves",
-                   "wind", "turbine", "simulation", "initial", "output"});
+  root.allow_only({"name", "base", "substructure", "water", "attachments", "structure", "hydro", "pto", "mooring",
+                   "waves", "wind", "turbine", "simulation", "initial", "output"});
   ModelConfig m;
   m.file = path;
   m.name = root.string_or("name", path.stem().string());
-  m.substructure = meshes::load_substructure(root.path("substructure"));
+  if (const auto base = root.string_or("base", "floating"); base == "fixed") {
+    m.base = Base::Fixed;
+  } else if (base != "floating") {
+    root.child("base").fail(fmt::format("unknown base '{}' (expected floating or fixed)", base));
+  }
+  if (m.base == Base::Fixed) {
+    for (const char* key : {"substructure", "water", "attachments", "structure", "hydro", "pto", "mooring", "waves"}) {
+      if (root.has(key)) {
+        root.child(key).fail(fmt::format(
+            "a fixed base (base: fixed) stands on the ground, without a substructure or a sea: remove '{}'", key));
+      }
+    }
+    if (!root.has("turbine")) root.child("base").fail("a fixed base carries a turbine: give turbine: {file: ...}");
+    m.substructure = ground(path);
+  } else {
+    m.substructure = meshes::load_substructure(root.path("substructure"));
+  }
   m.gravity = m.substructure.water.gravity;               // given once, in the substructure file
   if (const auto water = root.optional_child("water")) {  // as bemgen's case: one substructure file, any depth
     water->allow_only({"depth"});
@@ -581,7 +612,7 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
     for (std::size_t i = 0; i < a->size(); ++i) m.attachments.push_back(parse_attachment(a->element(i)));
   }
   if (const auto s = root.optional_child("structure")) m.flexible_modes = parse_flexible_modes(*s);
-  m.hydro = parse_hydro(root.child("hydro"));
+  if (m.base == Base::Floating) m.hydro = parse_hydro(root.child("hydro"));
   if (const auto p = root.optional_child("pto")) {
     for (std::size_t i = 0; i < p->size(); ++i) m.ptos.push_back(parse_pto(p->element(i)));
   }

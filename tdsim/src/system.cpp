@@ -117,7 +117,6 @@ System::System(const ModelConfig& config)
           config.substructure, config.attachments, config.flexible_modes, config.gravity,
           config.turbine.definition ? turbine_superstructure(config.turbine, config.gravity) : Superstructure{}) {
   const int n = structure_.dof_count();
-  const int nh = structure_.hydro_dof_count();  // the database's DOFs; the turbine's are dry
   // The waves first: a run whose wave samples would not fit is refused before the database is read,
   // the radiation fitted or anything sampled.
   const auto& sim = config.simulation;
@@ -130,46 +129,78 @@ System::System(const ModelConfig& config)
                     "about the still-water level)",
                     waves_->record_mean()));
   }
-  database_ = read_wamit(config.hydro.database, config.substructure.water, config.hydro.ulen);
+  if (config.base == Base::Floating) read_database();
+  for (int k = 0; k < n; ++k) {
+    if (!held(k)) free_dofs_.push_back(k);
+  }
+  for (const auto& e : config.initial.entries) {
+    if (held(dof_index(e.row, e.where))) {
+      throw meshes::InputError(fmt::format(
+          "{}: the base is fixed (base: fixed): the platform's surge … yaw are held at 0, not offset", e.where));
+    }
+  }
+  elevation_ = waves_->sample(
+      1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
+  const Eigen::VectorXd f0 = config.base == Base::Fixed ? Eigen::VectorXd::Zero(n)
+                             : database_.static_buoyancy.size() == n
+                                 ? database_.static_buoyancy
+                                 : rigid_static_buoyancy(config, database_, n, notes_);
+  components_ = build_components(config, structure_, database_, *waves_, f0, notes_);
+  component_mass_ = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& c : components_) {
+    c->add_mass(component_mass_);
+    state_offsets_.push_back(state_count_);
+    state_count_ += c->continuous_state_count();
+    output_offsets_.push_back(static_cast<int>(channels_.size()));
+    const auto declared = c->channels();
+    channels_.insert(channels_.end(), declared.begin(), declared.end());
+  }
+  output_offsets_.push_back(static_cast<int>(channels_.size()));
+  if (config.base == Base::Floating) note_table_range();
+}
+
+void System::read_database() {
+  const int n = structure_.dof_count(), nh = structure_.hydro_dof_count();
+  database_ = read_wamit(config_.hydro.database, config_.substructure.water, config_.hydro.ulen);
   notes_.insert(notes_.end(), database_.notes.begin(), database_.notes.end());
   if (!waves_->still()) {
     if (!database_.has_excitation()) {
       throw meshes::InputError(
           fmt::format("{}: the database '{}' has no exciting forces (no .3 file); waves need "
                       "them (static, eig, decay and still-water runs do not)",
-                      config.hydro.where, config.hydro.database.string()));
+                      config_.hydro.where, config_.hydro.database.string()));
     }
-    database_.excitation_at(database_.omega(0), config.waves.heading_deg);  // a heading outside it: refused now
+    database_.excitation_at(database_.omega(0), config_.waves.heading_deg);  // a heading outside it: refused now
   }
   try {
-    if (config.hydro.approach == Hydro::Approach::Multibody) {
-      if (!config.flexible_modes.names.empty()) {
+    if (config_.hydro.approach == Hydro::Approach::Multibody) {
+      if (!config_.flexible_modes.names.empty()) {
         throw meshes::InputError(
             "structure.flexible_modes are a generalized database's modes 7…: they need approach: generalized");
       }
-      if (!config.hydro.bodies.empty())
-        database_ = label_wamit_bodies(database_, config.substructure, config.hydro.bodies);
-      database_ = reduce_multibody(database_, config.substructure, structure_.modes());
+      if (!config_.hydro.bodies.empty())
+        database_ = label_wamit_bodies(database_, config_.substructure, config_.hydro.bodies);
+      database_ = reduce_multibody(database_, config_.substructure, structure_.modes());
     } else if (!database_.has_sidecar && database_.mode_count() > 6) {
       std::vector<bool> rotation;
       for (int k = 0; k < nh; ++k) rotation.push_back(dof_is_rotation(k));
       const std::vector<std::string> hydro_names(dof_names().begin(), dof_names().begin() + nh);
-      name_generalized_modes(database_, config.hydro.modes, hydro_names, rotation);
-    } else if (!config.hydro.modes.empty()) {
+      name_generalized_modes(database_, config_.hydro.modes, hydro_names, rotation);
+    } else if (!config_.hydro.modes.empty()) {
       throw meshes::InputError(fmt::format(
           "hydro.modes names the modes of WAMIT output without a sidecar; the database "
           "'{}' has {}",
-          config.hydro.database.string(), database_.has_sidecar ? "a sidecar naming them" : "only 6 rigid modes"));
+          config_.hydro.database.string(), database_.has_sidecar ? "a sidecar naming them" : "only 6 rigid modes"));
     }
   } catch (const meshes::InputError& e) {
-    throw meshes::InputError(fmt::format("{}: {}", config.hydro.where, e.what()));
+    throw meshes::InputError(fmt::format("{}: {}", config_.hydro.where, e.what()));
   }
-  const double depth = config.substructure.water.depth;
+  const double depth = config_.substructure.water.depth;
   if (database_.has_sidecar && database_.depth != depth && !(std::isinf(depth) && std::isinf(database_.depth))) {
     throw meshes::InputError(
         fmt::format("{}: the database '{}' was computed for a water depth of {} m but the "
                     "substructure's water is {} m deep",
-                    config.hydro.where, config.hydro.database.string(), database_.depth, depth));
+                    config_.hydro.where, config_.hydro.database.string(), database_.depth, depth));
   }
   if (database_.has_sidecar) {
     for (int k = 0; k < std::min(nh, database_.mode_count()); ++k) {
@@ -178,7 +209,7 @@ System::System(const ModelConfig& config)
         throw meshes::InputError(fmt::format(
             "{}: mode {} of the database '{}' is '{}' ({}) but DOF {} of the substructure is '{}' ({}); use the "
             "database bemgen wrote for this substructure",
-            config.hydro.where, k + 1, config.hydro.database.string(), database_.modes[k].name,
+            config_.hydro.where, k + 1, config_.hydro.database.string(), database_.modes[k].name,
             database_.modes[k].rotation ? "rotation" : "translation", k + 1, dof_names()[k],
             rotation ? "rotation" : "translation"));
       }
@@ -188,10 +219,10 @@ System::System(const ModelConfig& config)
     throw meshes::InputError(fmt::format(
         "{}: the database '{}' has {} modes but the substructure has {} DOFs ({}); use the database bemgen wrote "
         "for this substructure",
-        config.hydro.where, config.hydro.database.string(), database_.mode_count(), nh,
+        config_.hydro.where, config_.hydro.database.string(), database_.mode_count(), nh,
         fmt::join(dof_names().begin(), dof_names().begin() + nh, ", ")));
   }
-  if (!config.hydro.coupling) {
+  if (!config_.hydro.coupling) {
     for (auto& a : database_.added_mass) decouple(a);
     for (auto& b : database_.damping) decouple(b);
     decouple(database_.added_mass_infinite);
@@ -211,23 +242,6 @@ System::System(const ModelConfig& config)
         database_.has_sidecar ? "irregular frequencies? (bemgen's irregular_frequencies: lid removes them)"
                               : "irregular frequencies or a coarse mesh in the program that wrote it?"));
   }
-  elevation_ = waves_->sample(
-      1, [&](double omega, Eigen::Ref<Eigen::VectorXcd> out) { out[0] = waves_->elevation_transfer(omega, 0.0, 0.0); });
-  const Eigen::VectorXd f0 = database_.static_buoyancy.size() == n
-                                 ? database_.static_buoyancy
-                                 : rigid_static_buoyancy(config, database_, n, notes_);
-  components_ = build_components(config, structure_, database_, *waves_, f0, notes_);
-  component_mass_ = Eigen::MatrixXd::Zero(n, n);
-  for (const auto& c : components_) {
-    c->add_mass(component_mass_);
-    state_offsets_.push_back(state_count_);
-    state_count_ += c->continuous_state_count();
-    output_offsets_.push_back(static_cast<int>(channels_.size()));
-    const auto declared = c->channels();
-    channels_.insert(channels_.end(), declared.begin(), declared.end());
-  }
-  output_offsets_.push_back(static_cast<int>(channels_.size()));
-  note_table_range();
 }
 
 void System::note_table_range() {
@@ -307,9 +321,18 @@ void System::rates(const ContinuousState& s, const std::vector<std::any>& discre
     components_[k]->add_loads(c, s.x.segment(offset, count), discrete[k], loads, state_rates.segment(offset, count),
                               w.buffer);
   }
-  w.factor.compute(w.mass);
-  acceleration = w.force;
-  w.factor.solveInPlace(acceleration);
+  if (config_.base == Base::Floating) {
+    w.factor.compute(w.mass);
+    acceleration = w.force;
+    w.factor.solveInPlace(acceleration);
+    return;
+  }
+  w.free_mass = w.mass(free_dofs_, free_dofs_);
+  w.free_force = w.force(free_dofs_);
+  w.factor.compute(w.free_mass);
+  w.factor.solveInPlace(w.free_force);
+  acceleration.setZero(dof_count());
+  acceleration(free_dofs_) = w.free_force;
 }
 
 void System::prescribed_inputs(const std::vector<std::any>& discrete, Eigen::VectorXd& u) const {
@@ -387,7 +410,8 @@ double System::fastest_rate() const {
   const int n = dof_count();
   LinearModel m = linearize(database_.omega.size() ? database_.omega[database_.omega.size() - 1] : 1.0);
   m.mass = structure_.mass_matrix(Eigen::VectorXd::Zero(n)) + component_mass_;
-  const auto lu = m.mass.partialPivLu();
+  const auto on_free = [&](const Eigen::MatrixXd& a) { return Eigen::MatrixXd(a(free_dofs_, free_dofs_)); };
+  const auto lu = on_free(m.mass).partialPivLu();
 
   // The nonlinear laws' tangent damping at a representative velocity: each DOF's linear response to
   // the representative wave plus its initial offset swinging at its own undamped rate (without the
@@ -407,8 +431,8 @@ double System::fastest_rate() const {
   Eigen::MatrixXd tangent = m.damping;
   const TangentContext context{speed, wave_omega, wave_amplitude, structure_};
   for (const auto& c : components_) c->add_tangent_damping(context, tangent);
-  double fastest = std::sqrt(largest_modulus(lu.solve(m.stiffness)));
-  fastest = std::max(fastest, largest_modulus(lu.solve(tangent)));
+  double fastest = std::sqrt(largest_modulus(lu.solve(on_free(m.stiffness))));
+  fastest = std::max(fastest, largest_modulus(lu.solve(on_free(tangent))));
   for (const auto& c : components_) fastest = std::max(fastest, c->own_fastest_rate());
   return fastest;
 }

@@ -69,6 +69,61 @@ TEST(TdsimCli, EigenPeriodsAgreeWithFreeDecay) {
   EXPECT_LT(zeta, 0.2);
 }
 
+// The land NREL 5 MW of examples/nrel5mw/land.yaml: a fixed base (no substructure, no sea), parked,
+// the generator locked, 15 DOFs. `eig`'s first tower and drivetrain modes against FAST's full-system
+// frequencies, Jonkman, Butterfield, Musial, Scott (2009), NREL/TP-500-38060, table 9-1: fore-aft
+// 0.3240 Hz, side-side 0.3120 Hz, drivetrain 0.6205 Hz — within 3.5 % (tdsim's beam shapes of the
+// tower, as TurbineStructure.LandTurbineFrequenciesMatchFast finds them); the tower's fore-aft free
+// decay in the time domain at `eig`'s period within 1 %; `run` writes neither a sea's nor a
+// platform's channels; what a fixed base cannot have is one sentence.
+TEST(TdsimCli, LandTurbineStandsOnAFixedBase) {
+  const auto dir = test::scratch_dir("tdsim-cli-land");
+  const std::string land = (test::source_dir() / "examples/nrel5mw/land.yaml").string() +
+                           " --set output.file=" + (dir / "land.out").string() + " --quiet";
+  const auto eig = test::run_tool("tdsim", "eig " + land + " --json");
+  ASSERT_EQ(eig.status, 0) << eig.err;
+  const auto frequency = [&](const std::string& dof) {
+    std::smatch m;
+    if (!std::regex_search(
+            eig.out, m,
+            std::regex("\"period\": *([0-9.eE+]+), *\"omega\": *[0-9.eE+-]+, *\"dominant\": *\"" + dof + "\"")))
+      return std::nan("");
+    return 1.0 / std::stod(m[1]);
+  };
+  EXPECT_NEAR(frequency("TwFADOF1"), 0.3240, 0.035 * 0.3240);
+  EXPECT_NEAR(frequency("TwSSDOF1"), 0.3120, 0.035 * 0.3120);
+  EXPECT_NEAR(frequency("DrTrDOF"), 0.6205, 0.035 * 0.6205);
+  EXPECT_EQ(eig.out.find("\"surge\""), std::string::npos) << "the held DOFs are not modes";
+
+  const auto decay = test::run_tool("tdsim", "decay " + land + " --dof TwFADOF1 --offset 0.3 --duration 60 --json");
+  ASSERT_EQ(decay.status, 0) << decay.err;
+  EXPECT_NEAR(1.0 / json_number(decay.out, "period"), frequency("TwFADOF1"), 0.01 * frequency("TwFADOF1"));
+
+  const auto run = test::run_tool("tdsim", "run " + land + " --set simulation.duration=5");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::ifstream out(dir / "land.out");
+  std::string line, names;
+  std::getline(out, line);
+  std::getline(out, line);
+  EXPECT_NE(line.find("15 DOFs (TwFADOF1, "), std::string::npos) << line;
+  std::getline(out, names);
+  std::getline(out, names);
+  EXPECT_TRUE(names.starts_with("Time\tYawBrTAxp\t")) << names;
+  EXPECT_EQ(names.find("Ptfm"), std::string::npos) << names;
+
+  const auto expect = [&](const std::string& arguments, const std::string& words) {
+    const auto r = test::run_tool("tdsim", arguments);
+    EXPECT_EQ(r.status, 1) << arguments << "\n" << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  };
+  expect("run " + land + " --set initial.surge=1", "surge … yaw are held at 0");
+  expect("decay " + land + " --dof pitch", "its DOFs are held");
+  expect("rao " + land + " --periods 10", "has no sea");
+  expect("run " + land + " --set base=anchored", "unknown base 'anchored' (expected floating or fixed)");
+  expect("run " + land + " --set hydro.database=x", "without a substructure or a sea: remove 'hydro'");
+  expect("run " + oc3_arguments(dir, "--set base=fixed"), "remove 'substructure'");
+}
+
 TEST(TdsimCli, StaticOffsetsBalanceTheMooringForce) {
   if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
   const auto dir = test::scratch_dir("tdsim-cli-static");

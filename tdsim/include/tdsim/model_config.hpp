@@ -167,9 +167,16 @@ struct TurbineConfig {
   std::string where;
 };
 
+/// Where the turbine stands: on the floating substructure (its 6 rigid DOFs, its WECs, the sea),
+/// or on the ground (`base: fixed`, a land turbine: no sea; the structure keeps the platform's 6
+/// DOFs, held at 0, as ElastoDyn's platform DOFs switched off).
+enum class Base { Floating, Fixed };
+
 struct ModelConfig {
   std::string name;
   std::filesystem::path file;
+  Base base = Base::Floating;
+  /// With a fixed base: the ground, one massless component at the origin (the tower's base at z = 0).
   meshes::Substructure substructure;
   double gravity = 9.80665;  ///< m/s², the environment's: the structure's weight and the water's ρg (one value)
   std::vector<Attachment> attachments;

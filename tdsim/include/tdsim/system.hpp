@@ -34,6 +34,8 @@ struct RatesWorkspace {
   Eigen::VectorXd prescribed;  ///< the structure's prescribed inputs (the blades' pitch), rad
   CarriedFrames frames;        ///< the carried frames' motions of the evaluation, for the components
   Eigen::LLT<Eigen::MatrixXd> factor;
+  Eigen::MatrixXd free_mass;  ///< M on the free DOFs (a fixed base holds the platform's)
+  Eigen::VectorXd free_force;
   std::vector<double> buffer;
 };
 
@@ -54,6 +56,10 @@ class System {
   /// Index of a DOF by name; an unknown one is an InputError at `where`.
   int dof_index(const std::string& name, const std::string& where) const { return structure_.dof_index(name, where); }
   bool dof_is_rotation(int dof) const { return structure_.dof_is_rotation(dof); }
+  /// The DOFs that move: all of them, or with a fixed base all but the platform's surge … yaw, which
+  /// are held at 0 (their q, q̇ and q̈; the rest of the equations is M_ff q̈_f = Q_f).
+  const std::vector<int>& free_dofs() const { return free_dofs_; }
+  bool held(int dof) const { return config_.base == Base::Fixed && dof < 6; }
   int state_count() const { return state_count_; }  ///< continuous states of the components
   double wave_elevation(double t) const { return elevation_.at(t, 0); }
 
@@ -89,6 +95,8 @@ class System {
   /// Notes when the model's slowest natural frequency or more than 1 % of the sea's variance lies
   /// outside the database's frequencies (where A, B and X are extrapolated).
   void note_table_range();
+  /// Reads the hydrodynamic database and checks it against the structure's DOFs (a floating base's).
+  void read_database();
 
   ModelConfig config_;
   Structure structure_;
@@ -100,6 +108,7 @@ class System {
   std::vector<int> state_offsets_;
   std::vector<int> output_offsets_;  ///< each component's first channel, then the total
   int state_count_ = 0;
+  std::vector<int> free_dofs_;
   std::vector<ChannelInfo> channels_;
   std::vector<std::string> notes_;  ///< what the set-up chose (A∞ extrapolated, fit orders, …)
 };

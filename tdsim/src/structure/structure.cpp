@@ -93,7 +93,7 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
   Body platform{substructure.components.front().name, 0, {}};
   for (int c = 0; c < static_cast<int>(substructure.components.size()); ++c) {
     const auto& comp = substructure.components[c];
-    if (!comp.mass) continue;
+    if (!comp.mass || (!comp.joint && comp.mass->mass == 0.0)) continue;  // a fixed base's ground: massless
     if (comp.joint) {
       bodies_.push_back({comp.name, c, *comp.mass});
     } else {

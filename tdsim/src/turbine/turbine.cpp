@@ -460,9 +460,11 @@ void Turbine::outputs(const Context& c, Eigen::Ref<const Eigen::VectorXd>, const
   values[k++] = thrust;
   values[k++] = torque;
   values[k++] = power;
-  values[k++] = v > 0.0 ? power / (area_q * v * v * v) : 0.0;
-  values[k++] = v > 0.0 ? thrust / (area_q * v * v) : 0.0;
-  values[k++] = v > 0.0 ? speed * radius / v : 0.0;
+  // On the disc's relative wind: below 0.1 m/s (still air, a parked rotor swaying) they mean nothing: 0.
+  const bool wind = v > 0.1;
+  values[k++] = wind ? power / (area_q * v * v * v) : 0.0;
+  values[k++] = wind ? thrust / (area_q * v * v) : 0.0;
+  values[k++] = wind ? speed * radius / v : 0.0;
   values[k++] = v;
   values[k++] = a.skew * degrees;
 }
