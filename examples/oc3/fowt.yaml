@@ -5,9 +5,9 @@
 # on the ServoDyn spring, the generator and the drivetrain's torsion, and every blade's first and
 # second flapwise and first edgewise modes (22 DOFs). Catenary mooring, strip drag, state-space
 # radiation; IEC Kaimal wind, class B, 11 m/s at the hub, on a grid wide enough for the bent blades'
-# tips; JONSWAP Hs 3.6 m, Tp 10.2 s. Database: the bemgen run of scripts/demo.sh. `tdsim static` and
-# `eig` do not yet linearise about the spinning flexible rotor: give them the turbine's DOFs without
-# the blades' (--set "turbine.dofs=[TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF]").
+# tips; JONSWAP Hs 3.6 m, Tp 10.2 s. Database: the bemgen run of scripts/demo.sh. `tdsim static
+# --wind 11` and `eig --wind 11` balance and linearise it about the rotor's operating point in a
+# steady 11 m/s (without --wind, static takes the turbulent field's snapshot at t = 0).
 name: oc3-fowt
 substructure: substructure.yaml
 hydro:

@@ -65,52 +65,94 @@ std::vector<int> unrestrained_dofs(const System& system) {
 
 }  // namespace
 
+namespace {
+
+/// The state a static balance is sought from: at rest, but a rotor turns at its initial speed (its
+/// operating point), its held aerodynamics (the induction) those of the rotor at q.
+State balance_state(const System& system, const Eigen::VectorXd& q) {
+  State s = system.initial_state(q);
+  s.v.head(system.structure().hydro_dof_count()).setZero();
+  s.x.setZero();
+  return s;
+}
+
+/// The generalized force at (q, the state's q̇) with its discrete states held (not q̈: the held
+/// DOFs' forces would reach the others through M⁻¹).
+Eigen::VectorXd generalized_force(const System& system, const State& s, const Eigen::VectorXd& q,
+                                  RatesWorkspace& workspace) {
+  ContinuousState probe = s;
+  probe.q = q;
+  Eigen::VectorXd a, rates;
+  system.rates(probe, s.discrete, a, rates, workspace);
+  return workspace.force;
+}
+
+/// −∂Q/∂q on `dofs` at q by central differences (h = 1e-6 m or rad), the state's q̇ and discrete
+/// states held: gravity, the springs, the restoring components and, with the rotor turning, the
+/// centrifugal stiffening and the aerodynamic stiffness.
+Eigen::MatrixXd tangent_stiffness(const System& system, const State& s, const Eigen::VectorXd& q,
+                                  const std::vector<int>& dofs, RatesWorkspace& workspace) {
+  Eigen::MatrixXd k(dofs.size(), dofs.size());
+  for (std::size_t j = 0; j < dofs.size(); ++j) {
+    const double h = 1e-6;
+    const Eigen::VectorXd e = Eigen::VectorXd::Unit(q.size(), dofs[j]) * h;
+    k.col(Eigen::Index(j)) =
+        -((generalized_force(system, s, q + e, workspace) - generalized_force(system, s, q - e, workspace)) /
+          (2.0 * h))(dofs);
+  }
+  return k;
+}
+
+}  // namespace
+
+bool rotor_turns(const System& system) {
+  return !balance_state(system, Eigen::VectorXd::Zero(system.dof_count())).v.isZero(0.0);
+}
+
 StaticResult static_equilibrium(const System& system) {
   const int n = system.dof_count();
-  // At rest, but a rotor turns at its initial speed (its operating point): its thrust is in the balance.
-  State s = system.initial_state();
-  s.q.setZero();
-  s.v.head(system.structure().hydro_dof_count()).setZero();
-  if (system.structure().prescribed_count() > 0 && !s.v.isZero(0.0)) {
-    throw meshes::InputError(fmt::format(
-        "{}: static and eig with the blades' DOFs need the rotor at rest for now (turbine.initial_rotor_speed_rpm: 0): "
-        "the balance about a turning flexible rotor is not there yet; or leave the blade DOFs out of turbine.dofs",
-        system.config().turbine.where));
-  }
-  s.x.setZero();
-  // The generalized force at rest (not q̈: the held DOFs' forces would reach the others through M⁻¹).
-  RatesWorkspace workspace;
-  const auto residual = [&](const Eigen::VectorXd& q) {
-    ContinuousState probe = s;
-    probe.q = q;
-    Eigen::VectorXd a, rates;
-    system.rates(probe, s.discrete, a, rates, workspace);
-    return Eigen::VectorXd(workspace.force);
-  };
   StaticResult r;
   // Where nothing restores, any offset is an equilibrium and Newton would return an arbitrary one:
-  // those DOFs are held at 0 and the others solved for.
+  // those DOFs are held at 0 and the others solved for. So is the rotor's azimuth: turning, it has
+  // no balance (the balance is the one at the azimuth the run starts at), parked, the balanced
+  // rotor's weight hardly restores it (its steady torque is reported).
   r.unrestrained = unrestrained_dofs(system);
+  if (const int rotor = system.structure().find_dof("GenDOF");
+      rotor >= 0 && std::find(r.unrestrained.begin(), r.unrestrained.end(), rotor) == r.unrestrained.end()) {
+    r.unrestrained.insert(std::upper_bound(r.unrestrained.begin(), r.unrestrained.end(), rotor), rotor);
+  }
   std::vector<int> solved;
   for (const int k : system.free_dofs()) {
     if (std::find(r.unrestrained.begin(), r.unrestrained.end(), k) == r.unrestrained.end()) solved.push_back(k);
   }
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), previous;
+  State s = balance_state(system, q);
   const double tolerance = 1e-6 * (1.0 + system.structure().total_mass() * system.structure().gravity() * 1e-6);
+  RatesWorkspace workspace;
   Eigen::VectorXd force;
-  for (r.iterations = 0; r.iterations < 50; ++r.iterations) {
-    force = residual(q);
-    r.residual = solved.empty() ? 0.0 : force(solved).cwiseAbs().maxCoeff();
-    if (solved.empty() || force(solved).norm() < tolerance) break;
-    Eigen::MatrixXd jacobian(solved.size(), solved.size());
-    for (std::size_t j = 0; j < solved.size(); ++j) {
-      const double h = 1e-6;
-      const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, solved[j]) * h;
-      jacobian.col(Eigen::Index(j)) = ((residual(q + e) - residual(q - e)) / (2.0 * h))(solved);
+  // Newton with the aerodynamics held (a frozen wake), then the induction solved again at the
+  // equilibrium found, until the equilibrium stays (within 1e-6 m or rad; the turbine's only).
+  constexpr int kPasses = 20;
+  for (int pass = 0;; ++pass) {
+    for (int iteration = 0; iteration < 50; ++iteration, ++r.iterations) {
+      force = generalized_force(system, s, q, workspace);
+      r.residual = solved.empty() ? 0.0 : force(solved).cwiseAbs().maxCoeff();
+      if (solved.empty() || force(solved).norm() < tolerance) break;
+      const Eigen::VectorXd step =
+          tangent_stiffness(system, s, q, solved, workspace).fullPivLu().solve(Eigen::VectorXd(force(solved)));
+      q(solved) += step;
+      if (step.norm() < 1e-12) break;
     }
-    const Eigen::VectorXd step = jacobian.fullPivLu().solve(Eigen::VectorXd(force(solved)));
-    q(solved) -= step;
-    if (step.norm() < 1e-12) break;
+    if (!system.config().turbine.definition || !(r.residual < 1.0)) break;
+    if (pass > 0 && (q - previous).cwiseAbs().maxCoeff() < 1e-6) break;
+    if (pass == kPasses) {
+      throw meshes::Error(fmt::format(
+          "no static equilibrium found: the rotor's induction and the deflections did not settle in {} passes "
+          "(the last moved a DOF by {:.3g})",
+          kPasses, (q - previous).cwiseAbs().maxCoeff()));
+    }
+    previous = q;
+    s = balance_state(system, q);
   }
   if (!(r.residual < 1.0)) {
     throw meshes::Error(
@@ -189,9 +231,31 @@ std::vector<EigenMode> eigen_analysis(const System& system) {
     Eigen::MatrixXd shapes;  ///< columns mass-normalised: φᵀ (M + A(ω)) φ = 1
     Eigen::MatrixXd mass;
   };
-  const Eigen::VectorXd about = linearisation_point(system);
+  // About a turning rotor: its static balance (the blades bent by the thrust and the spin), the
+  // rotor frozen there, the stiffness the tangent of the whole generalized force (centrifugal
+  // stiffening, aerodynamic stiffness) and the mass the tree's at the balance and the pitch.
+  const bool turning = rotor_turns(system);
+  const Eigen::VectorXd about = turning ? static_equilibrium(system).offsets : linearisation_point(system);
+  Eigen::MatrixXd tangent, bent_mass;
+  if (turning) {
+    const State s = balance_state(system, about);
+    RatesWorkspace workspace;
+    tangent = Eigen::MatrixXd::Zero(system.dof_count(), system.dof_count());
+    tangent(free, free) = tangent_stiffness(system, s, about, free, workspace);
+    // The rotor's azimuth: the forces are periodic in it, so over a revolution their derivative by
+    // it is zero (its rigid turn a mode without stiffness, not the frozen azimuth's 3P ripple).
+    if (const int rotor = system.structure().find_dof("GenDOF"); rotor >= 0) tangent.col(rotor).setZero();
+    Eigen::VectorXd pitch;
+    system.prescribed_inputs(s.discrete, pitch);
+    const auto& structure = system.structure();
+    bent_mass = structure.mass_matrix(about, pitch) - structure.mass_matrix(Eigen::VectorXd::Zero(system.dof_count()));
+  }
   const auto modes_at = [&](double omega) {
-    const LinearModel m = system.linearize(omega, about);
+    LinearModel m = system.linearize(omega, about);
+    if (turning) {
+      m.stiffness = tangent;
+      m.mass += bent_mass;
+    }
     const Eigen::MatrixXd mass = m.mass(free, free);
     const Eigen::EigenSolver<Eigen::MatrixXd> solver(mass.lu().solve(Eigen::MatrixXd(m.stiffness(free, free))));
     Modes out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(n, n), mass};

@@ -130,6 +130,24 @@ tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
   return config;
 }
 
+/// The model in a steady wind of `speed` m/s (NaN: as it is) with the rotor at that wind's operating
+/// point — the fixed-base rigid rotor's steady speed and pitch under the controller's laws (the
+/// turbine's defaults), whatever initial_rotor_speed_rpm and initial_pitch_deg the model gives.
+tdsim::ModelConfig at_wind(tdsim::ModelConfig config, double speed) {
+  if (std::isnan(speed)) return config;
+  if (!config.turbine.definition) throw meshes::InputError("--wind: the model has no turbine (turbine: {file: ...})");
+  if (!(speed > 0.0)) throw meshes::InputError(fmt::format("--wind: expected a wind speed > 0 m/s, got {}", speed));
+  tdsim::Wind wind;
+  wind.type = tdsim::Wind::Type::Steady;
+  wind.speed = speed;
+  wind.heading_deg = config.wind.heading_deg;
+  wind.where = "--wind";
+  config.wind = wind;
+  config.turbine.initial_rotor_speed.reset();
+  config.turbine.initial_pitch.reset();
+  return config;
+}
+
 /// The mooring lines (catenary or lumped: their quasi-static form) at the offsets q: each line's
 /// tensions and the 6×6 stiffness of the platform's DOFs, in the JSON and as a table.
 void print_mooring(const tdsim::System& system, const Eigen::VectorXd& q, meshes::JsonWriter* j) {
@@ -168,8 +186,8 @@ void print_mooring(const tdsim::System& system, const Eigen::VectorXd& q, meshes
   }
 }
 
-int run_static(const Common& c, bool solve) {
-  const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+int run_static(const Common& c, bool solve, double wind) {
+  const tdsim::System system(still_water(at_wind(tdsim::load_model_config(c.model, c.overrides), wind)));
   print_notes(system, c.quiet);
   tdsim::StaticResult r;
   if (solve) {
@@ -205,6 +223,11 @@ int run_static(const Common& c, bool solve) {
       continue;
     }
     const double force = r.unrestrained_force[std::size_t(held - r.unrestrained.begin())];
+    if (system.dof_names()[k] == "GenDOF") {
+      fmt::print("  {:>10} {:>14} the rotor's azimuth, held as it starts (the steady torque on it {:.4g} N m)\n",
+                 system.dof_names()[k], "-", force);
+      continue;
+    }
     fmt::print("  {:>10} {:>14} no restoring stiffness: held at 0, any offset is an equilibrium{}\n",
                system.dof_names()[k], "-",
                std::abs(force) < 1.0 ? ""
@@ -265,9 +288,14 @@ int run_decay(const Common& c, const std::string& dof, double offset, double dur
   return 0;
 }
 
-int run_eig(const Common& c) {
-  const tdsim::System system(still_water(tdsim::load_model_config(c.model, c.overrides)));
+int run_eig(const Common& c, double wind) {
+  const tdsim::System system(still_water(at_wind(tdsim::load_model_config(c.model, c.overrides), wind)));
   print_notes(system, c.quiet);
+  if (!c.quiet && tdsim::rotor_turns(system)) {
+    fmt::print(stderr,
+               "tdsim: about the turning rotor's static balance, the rotor frozen at its starting azimuth: the "
+               "centrifugal and aerodynamic stiffness in C, the gyroscopic and aerodynamic damping left out\n");
+  }
   const auto modes = tdsim::eigen_analysis(system);
   meshes::JsonWriter j;
   j.begin_object().key("modes").begin_array();
@@ -452,6 +480,10 @@ int main(int argc, char** argv) {
   add_common(static_cmd);
   bool no_solve = false;
   static_cmd->add_flag("--no-solve", no_solve, "report the mooring at the initial offsets, without solving");
+  double wind = std::nan("");
+  const char* wind_help =
+      "steady wind at the hub, m/s: about the rotor's operating point there (its steady speed, pitch)";
+  static_cmd->add_option("--wind", wind, wind_help);
   auto* decay_cmd = app.add_subcommand("decay", "free decay: natural period and damping ratio");
   add_common(decay_cmd);
   std::string dof;
@@ -463,6 +495,7 @@ int main(int argc, char** argv) {
   decay_cmd->add_flag("--all", all, "every DOF in turn");
   auto* eig_cmd = app.add_subcommand("eig", "linearised natural periods and mode shapes");
   add_common(eig_cmd);
+  eig_cmd->add_option("--wind", wind, wind_help);
   auto* rao_cmd = app.add_subcommand("rao", "frequency-domain response of the linear model");
   add_common(rao_cmd);
   rao_cmd->get_option("model")->required(false);  // it may come among the periods (rao_periods)
@@ -486,9 +519,9 @@ int main(int argc, char** argv) {
   }
   return meshes::run_guarded("tdsim", [&] {
     if (*run_cmd) return run(common);
-    if (*static_cmd) return run_static(common, !no_solve);
+    if (*static_cmd) return run_static(common, !no_solve, wind);
     if (*decay_cmd) return run_decay(common, dof, offset, duration, all);
-    if (*eig_cmd) return run_eig(common);
+    if (*eig_cmd) return run_eig(common, wind);
     if (*powercurve_cmd) return run_powercurve(turbine_file, speeds_text, controller, common.json);
     return run_rao(common, periods);
   });

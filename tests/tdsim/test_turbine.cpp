@@ -525,16 +525,51 @@ tdsim::ModelConfig elastic_without_damping(const std::string& name, double durat
 
 }  // namespace
 
-// static (and eig) about a turning rotor with flexible blades: not yet, and said so in one sentence.
-TEST(Turbine, StaticWithFlexibleBladesUnderATurningRotorIsRefused) {
-  const tdsim::System system(elastic_without_damping("static-blades", 10.0, true));
-  try {
-    tdsim::static_equilibrium(system);
-    ADD_FAILURE() << "no error";
-  } catch (const meshes::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("static and eig with the blades' DOFs need the rotor at rest"),
-              std::string::npos)
-        << e.what();
+// The static balance about the turning flexible rotor (`tdsim static --wind`: Newton on a frozen
+// wake, the induction solved again at each balance) against the time domain's mean, an independent
+// route (the BEM and the controller stepping, the blades passing the tower): the land NREL 5 MW of
+// examples/nrel5mw/land.yaml with its generator free, in steady 8 m/s (region 2) and 18 m/s (region 3),
+// run 150 s from undeflected blades; the mean over the last whole revolutions of blade 1's first
+// flap coordinate is the static balance's mean over the three blades (its azimuthal average), and of
+// the tower-top fore-aft deflection the static one, within 2 % (8 m/s: 0.3 %, 0.5 %; 18 m/s: 0.5 %,
+// 1.4 % measured).
+TEST(Turbine, StaticAboutTheTurningFlexibleRotorIsTheTimeDomainsMean) {
+  for (const double wind : {8.0, 18.0}) {
+    const auto steady = tdsim::steady_state(nrel5mw(), nrel5mw().controller, wind);  // `--wind`'s start
+    const auto config = tdsim::load_model_config(
+        test::source_dir() / "examples/nrel5mw/land.yaml",
+        {"turbine.dofs=[TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF, FlapDOF1_1, FlapDOF2_1, "
+         "EdgeDOF_1, FlapDOF1_2, FlapDOF2_2, EdgeDOF_2, FlapDOF1_3, FlapDOF2_3, EdgeDOF_3]",
+         fmt::format("turbine.initial_rotor_speed_rpm={}", steady.rotor_speed * rpm),
+         fmt::format("turbine.initial_pitch_deg={}", steady.pitch / deg), "initial={}",
+         fmt::format("wind={{type: steady, speed: {}}}", wind), "simulation.duration=150",
+         "output.file=" + (test::scratch_dir("turbine-static-wind") / "land.out").string()});
+    const tdsim::System system(config);
+    ASSERT_TRUE(tdsim::rotor_turns(system));
+    const Eigen::VectorXd balance = tdsim::static_equilibrium(system).offsets;
+    auto options = tdsim::run_options(system);
+    options.keep_dofs = true;
+    const auto r = tdsim::simulate(system, system.initial_state(), options);
+    const auto dof = [&](const std::string& name) { return system.dof_index(name, "test"); };
+    const double revolution = 2.0 * std::numbers::pi / system.initial_state().v[dof("GenDOF")];
+    const double from = 150.0 - revolution * std::floor(50.0 / revolution);
+    double flap = 0.0, tower = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i + 1 < r.rows.size(); ++i) {  // [from, 150): whole revolutions
+      if (r.rows[i][0] < from) continue;
+      flap += r.dofs[i][dof("FlapDOF1_1")];
+      tower += r.dofs[i][dof("TwFADOF1")] + r.dofs[i][dof("TwFADOF2")];
+      ++count;
+    }
+    flap /= count;
+    tower /= count;
+    const double static_flap =
+        (balance[dof("FlapDOF1_1")] + balance[dof("FlapDOF1_2")] + balance[dof("FlapDOF1_3")]) / 3.0;
+    const double static_tower = balance[dof("TwFADOF1")] + balance[dof("TwFADOF2")];
+    fmt::print("{} m/s: flap {:.4f} m (static {:.4f}), tower top {:.4f} m (static {:.4f})\n", wind, flap, static_flap,
+               tower, static_tower);
+    EXPECT_NEAR(static_flap, flap, 0.02 * std::abs(flap)) << wind;
+    EXPECT_NEAR(static_tower, tower, 0.02 * std::abs(tower)) << wind;
   }
 }
 

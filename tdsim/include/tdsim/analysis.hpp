@@ -26,8 +26,13 @@ struct StaticResult {
   std::vector<double> unrestrained_force;
 };
 /// Newton-Raphson on the still-water generalized force (gravity, buoyancy, mooring, stiffness) of
-/// the restrained DOFs, Jacobian by central differences.
+/// the restrained DOFs, Jacobian by central differences. A turbine's rotor turns at its initial
+/// speed (its thrust and spin in the balance, its azimuth held as it starts), its induction solved
+/// again at each equilibrium found until the equilibrium stays.
 StaticResult static_equilibrium(const System& system);
+
+/// Whether the model's rotor turns at its start (turbine.initial_rotor_speed_rpm > 0).
+bool rotor_turns(const System& system);
 
 struct DecayResult {
   double period = 0.0;         ///< s: the FFT peak of the 8× zero-padded record, refined parabolically
@@ -51,7 +56,10 @@ struct EigenMode {
 const char* kind_name(EigenMode::Kind kind);
 /// Undamped modes of (M + A(ω), C), A iterated to ω = ω_n for every mode (each followed by its
 /// shape, the modal assurance criterion against the previous iterate); sorted by λ = ω², so the
-/// unstable modes come first, then those without stiffness, then the oscillating ones.
+/// unstable modes come first, then those without stiffness, then the oscillating ones. With the
+/// rotor turning: about its static balance, the rotor frozen at its starting azimuth, C the tangent
+/// −∂Q/∂q there (centrifugal stiffening, aerodynamic stiffness), M the tree's there; the gyroscopic
+/// and aerodynamic damping are left out (no multi-blade transform).
 std::vector<EigenMode> eigen_analysis(const System& system);
 
 }  // namespace tdsim
