@@ -211,19 +211,38 @@ class Structure {
 
  public:
   struct MemberSums;  ///< a flexible member's sums over its points (structure.cpp)
+  /// A flexible member's point sums as constant tensors, made once: its evaluation's sums are
+  /// polynomials in the block's q (degree ≤ 4) and q̇ (≤ 2) with these coefficients, so their cost does
+  /// not grow with the points. Per point: mass m, rest r₀, deflection B (3 × k, columns B_j) and
+  /// shortening S (k × k, symmetric); r = r₀ + B q + ½ (qᵀ S q) e along the shortening axis e.
+  struct MemberMoments {
+    Eigen::Index k = 0;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< e
+    double mass = 0.0;                                ///< Σ m
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();      ///< Σ m r₀
+    Eigen::Matrix<double, 3, Eigen::Dynamic> b;       ///< Σ m B
+    Eigen::MatrixXd s;                                ///< Σ m S
+    Eigen::Matrix3d rr = Eigen::Matrix3d::Zero();     ///< Σ m r₀ r₀ᵀ
+    std::vector<Eigen::Matrix3d> rb;                  ///< [j]: Σ m r₀ B_jᵀ
+    std::vector<Eigen::Matrix3d> bb;                  ///< [i k + j]: Σ m B_i B_jᵀ
+    Eigen::MatrixXd btb;                              ///< Σ m B_i · B_j
+    Eigen::Matrix<double, 3, Eigen::Dynamic> sr;      ///< column i k + j: Σ m S_ij r₀
+    Eigen::Matrix<double, 3, Eigen::Dynamic> sb;      ///< column (i k + j) k + l: Σ m S_ij B_l
+    std::vector<double> ss;                           ///< [((i k + j) k + l) k + n]: Σ m S_ij S_ln
+    explicit MemberMoments(const FlexibleMember& member);
+  };
 
  private:
   using MemberWrench = Eigen::Matrix<double, 6, 1>;
   /// A flexible member's sums at (q, v) (with `gravity_only`, gravity's alone); its block's force
   /// goes into `force`, and the wrench on its base's origin (world axes) is returned.
-  MemberWrench member_sums(const FlexibleMember& member, const FrameMotion& base, const Eigen::VectorXd& q,
+  MemberWrench member_sums(std::size_t member, const FrameMotion& base, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& v, bool gravity_only, Eigen::VectorXd& force, MemberSums& sums) const;
   /// A flexible member's generalized mass (into `mass`) and the force of gravity and its velocity
   /// terms (into `force`): its base's rigid-body form and wrench into `form`, the sum of `anchor`,
   /// the frame its base moves rigidly with.
-  void add_member(const FlexibleMember& member, const FrameMotion& base, const Eigen::VectorXd& q,
-                  const Eigen::VectorXd& v, const FrameMotion& anchor, RigidForm& form, Eigen::MatrixXd& mass,
-                  Eigen::VectorXd& force) const;
+  void add_member(std::size_t member, const FrameMotion& base, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                  const FrameMotion& anchor, RigidForm& form, Eigen::MatrixXd& mass, Eigen::VectorXd& force) const;
   /// Every carried frame's motion at (q, v, u) and the platform's root frame into `out`.
   void carried_motions(const Eigen::VectorXd& q, const Eigen::VectorXd& v, const Eigen::VectorXd& u,
                        CarriedFrames& out) const;
@@ -242,6 +261,7 @@ class Structure {
   /// Per carried frame, the frame it moves rigidly with (itself when it has a motion of its own on
   /// the DOFs; −1: the platform), whose Jacobian its bodies and members are projected through.
   std::vector<int> carried_anchors_;
+  std::vector<MemberMoments> member_moments_;       ///< per carried member
   std::vector<std::vector<JointAxis>> joint_axes_;  ///< per component
   std::vector<Eigen::Vector3d> joint_points_;       ///< per component, platform axes at rest
   std::vector<std::string> dof_names_;

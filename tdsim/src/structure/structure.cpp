@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "meshes/error.hpp"
@@ -17,6 +18,36 @@ int Superstructure::frame_index(const std::string& name) const {
   }
   return -1;
 }
+
+namespace {
+
+/// A local motion on the smallest block of DOFs that moves it (the dropped columns are zero): each
+/// composition then costs what the frame's own DOFs do (the tower top's 4, the rotor's 2), not the
+/// superstructure's 16.
+void trim_to_moving_columns(LocalMotion& m) {
+  Eigen::Index first = m.translation.cols(), last = -1;
+  for (Eigen::Index c = 0; c < m.translation.cols(); ++c) {
+    const bool moves = !m.translation.col(c).isZero(0.0) || !m.rotation.col(c).isZero(0.0) ||
+                       (m.shortening.size() > 0 && !m.shortening.col(c).isZero(0.0));
+    if (!moves) continue;
+    first = std::min(first, c);
+    last = c;
+  }
+  const Eigen::Index k = std::max<Eigen::Index>(last - first + 1, 0);
+  if (k == 0) first = 0;
+  m.first_dof += first;
+  m.translation = m.translation.middleCols(first, k).eval();
+  m.rotation = m.rotation.middleCols(first, k).eval();
+  if (m.shortening.size() > 0) {
+    if (k == 0) {
+      m.shortening.resize(0, 0);
+    } else {
+      m.shortening = m.shortening.block(first, first, k, k).eval();
+    }
+  }
+}
+
+}  // namespace
 
 Structure::Structure(const meshes::Substructure& substructure, const std::vector<Attachment>& attachments,
                      const FlexibleModes& flexible, std::optional<double> gravity, const Superstructure& carried)
@@ -80,7 +111,8 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
       m.shortening_axis = f.shortening_axis;
       m.shortening = f.shortening;
     }
-    const bool moves = !m.translation.isZero(0.0) || !m.rotation.isZero(0.0) || m.shortening.size() > 0;
+    trim_to_moving_columns(m);
+    const bool moves = m.translation.cols() > 0;
     carried_anchors_.push_back(moves          ? static_cast<int>(k)
                                : f.parent < 0 ? -1
                                               : carried_anchors_[std::size_t(f.parent)]);
@@ -123,6 +155,7 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
           "and a shortening on one block of at most {} of the superstructure's DOFs",
           m.name, kMaxMemberDofs));
     }
+    member_moments_.emplace_back(m);
   }
 }
 
@@ -366,55 +399,206 @@ struct Structure::MemberSums {
   Small block_force;
 };
 
-namespace {
-
-/// The sums of `member` on a block of K DOFs (fixed for the common sizes: tiny products unrolled).
-template <int K>
-void sum_member(const FlexibleMember& member, Eigen::Index k, const Eigen::Ref<const Eigen::VectorXd>& q,
-                const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Vector3d& omega, const Eigen::Vector3d& alpha,
-                const Eigen::Vector3d& origin_acceleration, bool gravity_only, Structure::MemberSums& sums) {
-  using Deflection = Eigen::Matrix<double, 3, K>;
-  using Square = Eigen::Matrix<double, K, K>;
-  using Vector = Eigen::Matrix<double, K, 1>;
-  const Vector qb = q, vb = v;
-  const Eigen::Vector3d& axis = member.shortening_axis;
-  Deflection top = Deflection::Zero(3, k), bottom = Deflection::Zero(3, k), map(3, k);
-  Square block_mass = Square::Zero(k, k);
-  Vector block_force = Vector::Zero(k), sq(k), sv(k);
+Structure::MemberMoments::MemberMoments(const FlexibleMember& member)
+    : k(member.deflection.front().cols()), axis(member.shortening_axis) {
+  b.setZero(3, k);
+  s.setZero(k, k);
+  rb.assign(std::size_t(k), Eigen::Matrix3d::Zero());
+  bb.assign(std::size_t(k * k), Eigen::Matrix3d::Zero());
+  btb.setZero(k, k);
+  sr.setZero(3, k * k);
+  sb.setZero(3, k * k * k);
+  ss.assign(std::size_t(k * k * k * k), 0.0);
   for (std::size_t p = 0; p < member.masses.size(); ++p) {
     const double m = member.masses[p];
-    const Eigen::Map<const Deflection> b(member.deflection[p].data(), 3, k);
-    const Eigen::Map<const Square> shortening(member.shortening[p].data(), k, k);
-    sq.noalias() = shortening * qb;
-    const Eigen::Vector3d r = member.rest[p] + b * qb + 0.5 * qb.dot(sq) * axis;
-    map = b;
-    map.noalias() += axis * sq.transpose();  // B̃
-    Eigen::Vector3d a = origin_acceleration;
-    if (!gravity_only) {
-      const Eigen::Vector3d rate = map * vb;
-      sv.noalias() = shortening * vb;
-      a += alpha.cross(r) + omega.cross(omega.cross(r)) + 2.0 * omega.cross(rate) + vb.dot(sv) * axis;
+    const Eigen::Vector3d& r0 = member.rest[p];
+    const auto& bp = member.deflection[p];
+    const auto& sp = member.shortening[p];
+    mass += m;
+    r += m * r0;
+    b += m * bp;
+    s += m * sp;
+    rr += m * r0 * r0.transpose();
+    btb.noalias() += m * bp.transpose() * bp;
+    for (Eigen::Index i = 0; i < k; ++i) {
+      rb[std::size_t(i)] += m * r0 * bp.col(i).transpose();
+      for (Eigen::Index j = 0; j < k; ++j) {
+        bb[std::size_t(i * k + j)] += m * bp.col(i) * bp.col(j).transpose();
+        sr.col(i * k + j) += m * sp(i, j) * r0;
+        for (Eigen::Index l = 0; l < k; ++l) {
+          sb.col((i * k + j) * k + l) += m * sp(i, j) * bp.col(l);
+          for (Eigen::Index n = 0; n < k; ++n)
+            ss[std::size_t(((i * k + j) * k + l) * k + n)] += m * sp(i, j) * sp(l, n);
+        }
+      }
     }
-    sums.total += m;
-    sums.first_moment += m * r;
-    sums.net_force += m * a;
-    sums.net_moment += m * r.cross(a);
-    block_force.noalias() += m * (map.transpose() * a);
-    if (gravity_only) continue;
-    sums.second.noalias() += m * r * r.transpose();
-    top += m * map;
-    for (Eigen::Index c = 0; c < k; ++c) bottom.col(c) += m * r.cross(map.col(c));
-    block_mass.noalias() += m * (map.transpose() * map);
   }
+}
+
+namespace {
+
+/// The vector of a skew-symmetric matrix: vee([x]×) = x.
+Eigen::Vector3d vee(const Eigen::Matrix3d& skew) { return {skew(2, 1), skew(0, 2), skew(1, 0)}; }
+
+/// The sums of a member on a block of K DOFs from its moments (fixed for the common sizes: the small
+/// loops unrolled). With a = a_o + α × r + ω × (ω × r) + 2 ω × B̃ q̇ + (q̇ᵀ S q̇) e (B̃ = B + e (S q)ᵀ),
+/// each sum is expanded in q and q̇: Y_c = Σ m B̃_c rᵀ gives the bottom couplings (its skew part), the
+/// Coriolis moment (X = Σ_c q̇_c Y_c) and the centripetal block force.
+template <int K>
+void sum_member(const Structure::MemberMoments& t, Eigen::Index size, const Eigen::Ref<const Eigen::VectorXd>& qin,
+                const Eigen::Ref<const Eigen::VectorXd>& vin, const Eigen::Vector3d& omega,
+                const Eigen::Vector3d& alpha, const Eigen::Vector3d& a0, bool gravity_only,
+                Structure::MemberSums& sums) {
+  constexpr int Max = K == Eigen::Dynamic ? kMaxMemberDofs : K;
+  using Vector = Eigen::Matrix<double, K, 1, 0, Max, 1>;
+  using Square = Eigen::Matrix<double, K, K, 0, Max, Max>;
+  using Columns = Eigen::Matrix<double, 3, K, 0, 3, Max>;
+  const Eigen::Index k = K == Eigen::Dynamic ? size : K;
+  const Vector q = qin;
+  const Eigen::Vector3d& e = t.axis;
+  const Vector sq = t.s * q;  // Σ m S q
+  const Columns b = t.b;
+  sums.total = t.mass;
+  sums.first_moment = t.r + b * q + 0.5 * q.dot(sq) * e;
+  const Columns top = b + e * sq.transpose();
+  if (gravity_only) {
+    sums.net_force = t.mass * a0;
+    sums.net_moment = sums.first_moment.cross(a0);
+    sums.block_force = top.transpose() * a0;
+    return;
+  }
+  const Vector v = vin;
+  // H[c d] = Σ m (S q)_c B_d, G_c = Σ m (S q)_c ρ (ρ = r₀ + B q), L = Σ m (S q)(S q)ᵀ.
+  std::array<Eigen::Vector3d, Max * Max> h;
+  std::array<Eigen::Vector3d, Max> g;
+  Square l(k, k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    for (Eigen::Index d = 0; d < k; ++d) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (Eigen::Index j = 0; j < k; ++j) sum += q[j] * t.sb.col((c * k + j) * k + d);
+      h[std::size_t(c * k + d)] = sum;
+      double lcd = 0.0;
+      for (Eigen::Index j = 0; j < k; ++j) {
+        for (Eigen::Index n = 0; n < k; ++n) lcd += q[j] * q[n] * t.ss[std::size_t(((c * k + j) * k + d) * k + n)];
+      }
+      l(c, d) = lcd;
+    }
+    Eigen::Vector3d gc = Eigen::Vector3d::Zero();
+    for (Eigen::Index i = 0; i < k; ++i) gc += q[i] * t.sr.col(c * k + i) + q[i] * h[std::size_t(c * k + i)];
+    g[std::size_t(c)] = gc;
+  }
+  const Vector lq = l * q;                      // Σ m (S q) s, s = qᵀ S q per point
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();  // Σ m s ρ
+  for (Eigen::Index c = 0; c < k; ++c) p += q[c] * g[std::size_t(c)];
+  const double s2 = q.dot(lq);  // Σ m s²
+  Eigen::Matrix3d second = t.rr;
+  for (Eigen::Index i = 0; i < k; ++i) {
+    second += q[i] * (t.rb[std::size_t(i)] + t.rb[std::size_t(i)].transpose());
+    for (Eigen::Index j = 0; j < k; ++j) second += q[i] * q[j] * t.bb[std::size_t(i * k + j)];
+  }
+  second += 0.5 * (p * e.transpose() + e * p.transpose()) + 0.25 * s2 * e * e.transpose();
+  sums.second = second;
   sums.top = top;
+  // Y_c = Σ m B̃_c rᵀ.
+  std::array<Eigen::Matrix3d, Max> y;
+  Eigen::Matrix3d x = Eigen::Matrix3d::Zero();  // Σ m (B̃ q̇) rᵀ
+  Columns bottom(3, k);
+  for (Eigen::Index c = 0; c < k; ++c) {
+    Eigen::Matrix3d yc =
+        t.rb[std::size_t(c)].transpose() + e * g[std::size_t(c)].transpose() + 0.5 * lq[c] * e * e.transpose();
+    Eigen::Vector3d sb = Eigen::Vector3d::Zero();  // Σ m s B_c
+    for (Eigen::Index j = 0; j < k; ++j) {
+      yc += q[j] * t.bb[std::size_t(c * k + j)];
+      sb += q[j] * h[std::size_t(j * k + c)];
+    }
+    yc += 0.5 * sb * e.transpose();
+    y[std::size_t(c)] = yc;
+    x += v[c] * yc;
+    bottom.col(c) = vee(yc - yc.transpose());
+  }
   sums.bottom = bottom;
+  Square block_mass(k, k);
+  const double ee = e.squaredNorm();
+  for (Eigen::Index c = 0; c < k; ++c) {
+    for (Eigen::Index d = 0; d < k; ++d) {
+      block_mass(c, d) = t.btb(c, d) + e.dot(h[std::size_t(d * k + c)] + h[std::size_t(c * k + d)]) + ee * l(c, d);
+    }
+  }
   sums.block_mass = block_mass;
-  sums.block_force = block_force;
+  // The rates' terms: Hv[j l] = Σ m (S q̇)_j B_l, V_j = Σ m (S q̇)_j ρ, Mvq = Σ m (S q̇)(S q)ᵀ.
+  const Vector sv = t.s * v;
+  const Eigen::Vector3d u = top * v;  // Σ m B̃ q̇
+  std::array<Eigen::Vector3d, Max * Max> hv;
+  Eigen::Vector3d wr = Eigen::Vector3d::Zero();  // Σ m (q̇ᵀ S q̇) ρ
+  Square mvq(k, k);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    Eigen::Vector3d vj = Eigen::Vector3d::Zero();
+    for (Eigen::Index n = 0; n < k; ++n) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (Eigen::Index i = 0; i < k; ++i) sum += v[i] * t.sb.col((j * k + i) * k + n);
+      hv[std::size_t(j * k + n)] = sum;
+      vj += v[n] * t.sr.col(j * k + n) + q[n] * sum;
+      double m = 0.0;
+      for (Eigen::Index i = 0; i < k; ++i) {
+        for (Eigen::Index o = 0; o < k; ++o) m += v[i] * q[o] * t.ss[std::size_t(((j * k + i) * k + n) * k + o)];
+      }
+      mvq(j, n) = m;
+    }
+    wr += v[j] * vj;
+  }
+  wr += 0.5 * v.dot(mvq * q) * e;  // + ½ Σ m (q̇ᵀ S q̇) s e
+  const Eigen::Vector3d& f = sums.first_moment;
+  sums.net_force = t.mass * a0 + alpha.cross(f) + omega.cross(omega.cross(f)) + 2.0 * omega.cross(u) + v.dot(sv) * e;
+  const Eigen::Matrix3d inertia = second.trace() * Eigen::Matrix3d::Identity() - second;
+  sums.net_moment = f.cross(a0) + inertia * alpha + omega.cross(inertia * omega) +
+                    2.0 * (x.trace() * omega - x * omega) + wr.cross(e);
+  const Vector wsq = mvq.transpose() * v;  // Σ m (q̇ᵀ S q̇) (S q)
+  sums.block_force.resize(k);
+  const double w2 = omega.squaredNorm();
+  for (Eigen::Index c = 0; c < k; ++c) {
+    const Eigen::Matrix3d& yc = y[std::size_t(c)];
+    Eigen::Matrix3d skew = Eigen::Matrix3d::Zero();  // Σ_d q̇_d (Σ m B_c B_dᵀ − Σ m B_d B_cᵀ)
+    Eigen::Vector3d hc = Eigen::Vector3d::Zero(), hd = Eigen::Vector3d::Zero(), wb = Eigen::Vector3d::Zero();
+    for (Eigen::Index d = 0; d < k; ++d) {
+      skew += v[d] * (t.bb[std::size_t(c * k + d)] - t.bb[std::size_t(d * k + c)]);
+      hc += v[d] * h[std::size_t(c * k + d)];
+      hd += v[d] * h[std::size_t(d * k + c)];
+      wb += v[d] * hv[std::size_t(d * k + c)];
+    }
+    const Eigen::Vector3d coriolis = vee(skew) + hc.cross(e) + e.cross(hd);  // Σ m (B̃ q̇) × B̃_c
+    sums.block_force[c] = top.col(c).dot(a0) + alpha.dot(bottom.col(c)) + omega.dot(yc * omega) - w2 * yc.trace() +
+                          2.0 * omega.dot(coriolis) + e.dot(wb) + wsq[c];
+  }
 }
 
 }  // namespace
 
 namespace {
+
+/// mass += Jᵀ F J for a symmetric 6 × 6 form F, on the columns of J that are not zero (the DOFs the
+/// frame moves with: the rotor's 13 of the WindWEC's 23), each entry a 6-long dot product — for an
+/// inner dimension of 6 a blocked product's packing costs more than the product.
+void add_projected(const Jacobian& j, const Eigen::Matrix<double, 6, 6>& form, Eigen::MatrixXd& mass) {
+  std::array<Eigen::Index, 64> active;
+  std::size_t count = 0;
+  for (Eigen::Index c = 0; c < j.cols(); ++c) {
+    if (j.col(c).isZero(0.0)) continue;
+    if (count == active.size()) {  // more DOFs than the small path holds: the whole product
+      mass.noalias() += j.transpose() * (form * j);
+      return;
+    }
+    active[count++] = c;
+  }
+  std::array<Eigen::Matrix<double, 6, 1>, 64> fj;
+  for (std::size_t a = 0; a < count; ++a) fj[a].noalias() = form * j.col(active[a]);
+  for (std::size_t a = 0; a < count; ++a) {
+    for (std::size_t b = 0; b <= a; ++b) {
+      const double value = j.col(active[a]).dot(fj[b]);
+      mass(active[a], active[b]) += value;
+      if (b != a) mass(active[b], active[a]) += value;
+    }
+  }
+}
 
 /// T = [I −[r]×; 0 I]: a point's velocity and angular velocity from those of a frame's origin `r`
 /// away (world axes), both moving rigidly together.
@@ -434,9 +618,11 @@ void Structure::RigidForm::add(const Eigen::Vector3d& offset, const Eigen::Matri
   used = true;
 }
 
-Structure::MemberWrench Structure::member_sums(const FlexibleMember& member, const FrameMotion& base,
-                                               const Eigen::VectorXd& q, const Eigen::VectorXd& v, bool gravity_only,
-                                               Eigen::VectorXd& force, MemberSums& sums) const {
+Structure::MemberWrench Structure::member_sums(std::size_t index, const FrameMotion& base, const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& v, bool gravity_only, Eigen::VectorXd& force,
+                                               MemberSums& sums) const {
+  const FlexibleMember& member = carried_.members[index];
+  const MemberMoments& moments = member_moments_[index];
   // A point at ρ = R r(q) from the base's origin moves with J = J_v − [ρ]× J_ω + R B̃ on the block
   // (B̃ = B + e (S q)ᵀ) and accelerates at q̈ = 0 by a = a_o + α × ρ + ω × (ω × ρ) + 2 ω × R ṙ + R e
   // (q̇ᵀ S q̇). Σ m Jᵀ J and Σ m Jᵀ (a + g) are then the base's 6 × 6 rigid-body form with the
@@ -452,16 +638,16 @@ Structure::MemberWrench Structure::member_sums(const FlexibleMember& member, con
                               Eigen::Vector3d(0.0, 0.0, gravity_));
   switch (k) {
     case 2:
-      sum_member<2>(member, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
+      sum_member<2>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
       break;
     case 3:
-      sum_member<3>(member, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
+      sum_member<3>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
       break;
     case 4:
-      sum_member<4>(member, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
+      sum_member<4>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
       break;
     default:
-      sum_member<Eigen::Dynamic>(member, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
+      sum_member<Eigen::Dynamic>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
   }
   force.segment(first, k) -= sums.block_force;
   MemberWrench wrench;
@@ -469,13 +655,14 @@ Structure::MemberWrench Structure::member_sums(const FlexibleMember& member, con
   return wrench;
 }
 
-void Structure::add_member(const FlexibleMember& member, const FrameMotion& base, const Eigen::VectorXd& q,
+void Structure::add_member(std::size_t index, const FrameMotion& base, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& v, const FrameMotion& anchor, RigidForm& form, Eigen::MatrixXd& mass,
                            Eigen::VectorXd& force) const {
+  const FlexibleMember& member = carried_.members[index];
   const Eigen::Index k = member.deflection.front().cols(), first = hydro_dofs_ + member.first_dof;
   const Eigen::Matrix3d& rotation = base.rotation;
   MemberSums sums;
-  const MemberWrench wrench = member_sums(member, base, q, v, false, force, sums);
+  const MemberWrench wrench = member_sums(index, base, q, v, false, force, sums);
   Eigen::Matrix<double, 6, 6> rigid;
   const Eigen::Matrix3d s = shapefn::cross_matrix(rotation * sums.first_moment);
   const Eigen::Matrix3d inertia =
@@ -489,9 +676,15 @@ void Structure::add_member(const FlexibleMember& member, const FrameMotion& base
   const Eigen::Vector3d offset = base.origin - anchor.origin;
   form.add(offset, rigid, wrench);
   coupling = (rigid_shift(offset).transpose() * coupling).eval();
-  const Eigen::MatrixXd cross = anchor.jacobian.transpose() * coupling;  // n × k
-  mass.middleCols(first, k) += cross;
-  mass.middleRows(first, k) += cross.transpose();
+  // Jᵀ coupling (n × k) on the rows of the DOFs the anchor moves with.
+  for (Eigen::Index i = 0; i < n_; ++i) {
+    if (anchor.jacobian.col(i).isZero(0.0)) continue;
+    for (Eigen::Index c = 0; c < k; ++c) {
+      const double value = anchor.jacobian.col(i).dot(coupling.col(c));
+      mass(i, first + c) += value;
+      mass(first + c, i) += value;
+    }
+  }
   mass.block(first, first, k, k) += sums.block_mass;
 }
 
@@ -505,16 +698,14 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
                             const Eigen::Matrix<double, 6, 1>& bias) {
     Eigen::Matrix<double, 6, 1> inertial;  // what the body's momentum balance needs besides J q̈, gravity included
     inertial.head<3>() = body.mass * (bias.head<3>() + Eigen::Vector3d(0.0, 0.0, g));
-    mass.noalias() += body.mass * jb.topRows<3>().transpose() * jb.topRows<3>();
-    if (body.inertia.isZero(0.0)) {  // a point mass
-      force.noalias() -= jb.topRows<3>().transpose() * inertial.head<3>();
-      return;
-    }
     const Eigen::Matrix3d inertia = rotation * body.inertia * rotation.transpose();
     const Eigen::Vector3d omega = jb.bottomRows<3>() * v;
     inertial.tail<3>() = inertia * bias.tail<3>() + omega.cross(inertia * omega);
     force.noalias() -= jb.transpose() * inertial;
-    mass.noalias() += jb.bottomRows<3>().transpose() * inertia * jb.bottomRows<3>();
+    Eigen::Matrix<double, 6, 6> form = Eigen::Matrix<double, 6, 6>::Zero();
+    form.topLeftCorner<3, 3>().diagonal().setConstant(body.mass);
+    form.bottomRightCorner<3, 3>() = inertia;
+    add_projected(jb, form, mass);
   };
   for (const auto& b : bodies_) {
     const PointMotion pm = point_motion(b.component, q, v, b.mass.cog, true, j);
@@ -547,14 +738,15 @@ void Structure::dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v, Eig
       const auto [anchor, sum] = anchor_of(b.frame);
       sum->add(p.origin - anchor->origin, form, wrench);
     }
-    for (const auto& m : carried_.members) {
-      const auto [anchor, sum] = anchor_of(m.frame);
-      add_member(m, frames[std::size_t(m.frame)], q, v, *anchor, *sum, mass, force);
+    for (std::size_t m = 0; m < carried_.members.size(); ++m) {
+      const int frame = carried_.members[m].frame;
+      const auto [anchor, sum] = anchor_of(frame);
+      add_member(m, frames[std::size_t(frame)], q, v, *anchor, *sum, mass, force);
     }
     for (std::size_t k = 0; k < forms.size(); ++k) {
       if (!forms[k].used) continue;
       const Jacobian& jacobian = k == 0 ? root.jacobian : frames[k - 1].jacobian;
-      mass.noalias() += jacobian.transpose() * (forms[k].mass * jacobian);
+      add_projected(jacobian, forms[k].mass, mass);
       force.noalias() -= jacobian.transpose() * forms[k].wrench;
     }
   }
@@ -595,8 +787,8 @@ Eigen::VectorXd Structure::gravity_force(const Eigen::VectorXd& q, const Eigen::
     const FrameMotion p = point_of(frame, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
     f -= b.mass.mass * gravity_ * p.jacobian.row(2).transpose();
   }
-  for (const auto& m : carried_.members) {  // gravity alone, through the base's Jacobian
-    const FrameMotion& base = frames[std::size_t(m.frame)];
+  for (std::size_t m = 0; m < carried_.members.size(); ++m) {  // gravity alone, through the base's Jacobian
+    const FrameMotion& base = frames[std::size_t(carried_.members[m].frame)];
     MemberSums sums;
     f.noalias() -= base.jacobian.transpose() * member_sums(m, base, q, rest, true, f, sums);
   }
