@@ -23,19 +23,6 @@ Eigen::VectorXd linearisation_point(const System& system) {
   return static_equilibrium(system).offsets;
 }
 
-Eigen::VectorXcd response_amplitude(const System& system, double omega, const Eigen::VectorXd& about) {
-  const LinearModel m = system.linearize(omega, about.size() ? about : linearisation_point(system));
-  const std::complex<double> i(0.0, 1.0);
-  const Eigen::MatrixXcd impedance = (-omega * omega * m.mass + m.stiffness).cast<std::complex<double>>() +
-                                     i * omega * m.damping.cast<std::complex<double>>();
-  const auto& free = system.free_dofs();  // a fixed base's platform: held
-  Eigen::VectorXcd response = Eigen::VectorXcd::Zero(system.dof_count());
-  const Eigen::VectorXcd moving =
-      Eigen::MatrixXcd(impedance(free, free)).partialPivLu().solve(Eigen::VectorXcd(m.excitation(free)));
-  response(free) = moving;
-  return response;
-}
-
 namespace {
 
 /// The DOFs without restoring stiffness at q = 0: the near-null space of the mass-scaled stiffness
@@ -165,6 +152,56 @@ StaticResult static_equilibrium(const System& system) {
   return r;
 }
 
+OperatingPoint operating_point(const System& system, const Eigen::VectorXd& about) {
+  OperatingPoint p;
+  p.turning = rotor_turns(system);
+  p.offsets = about.size() ? about : p.turning ? static_equilibrium(system).offsets : linearisation_point(system);
+  if (!p.turning) return p;
+  // About a turning rotor: its static balance (the blades bent by the thrust and the spin), the
+  // rotor frozen there, the stiffness the tangent of the whole generalized force (centrifugal
+  // stiffening, aerodynamic stiffness) and the mass the tree's at the balance and the pitch.
+  const int n = system.dof_count();
+  const auto& free = system.free_dofs();
+  const State s = balance_state(system, p.offsets);
+  RatesWorkspace workspace;
+  p.stiffness = Eigen::MatrixXd::Zero(n, n);
+  p.stiffness(free, free) = tangent_stiffness(system, s, p.offsets, free, workspace);
+  // The rotor's azimuth: the forces are periodic in it, so over a revolution their derivative by
+  // it is zero (its rigid turn a mode without stiffness, not the frozen azimuth's 3P ripple).
+  if (const int rotor = system.structure().find_dof("GenDOF"); rotor >= 0) p.stiffness.col(rotor).setZero();
+  Eigen::VectorXd pitch;
+  system.prescribed_inputs(s.discrete, pitch);
+  const auto& structure = system.structure();
+  p.mass_change = structure.mass_matrix(p.offsets, pitch) - structure.mass_matrix(Eigen::VectorXd::Zero(n));
+  return p;
+}
+
+LinearModel linear_model(const System& system, double omega, const OperatingPoint& point) {
+  LinearModel m = system.linearize(omega, point.offsets);
+  if (point.turning) {
+    m.stiffness = point.stiffness;
+    m.mass += point.mass_change;
+  }
+  return m;
+}
+
+Eigen::VectorXcd response_amplitude(const System& system, double omega, const OperatingPoint& point) {
+  const LinearModel m = linear_model(system, omega, point);
+  const std::complex<double> i(0.0, 1.0);
+  const Eigen::MatrixXcd impedance = (-omega * omega * m.mass + m.stiffness).cast<std::complex<double>>() +
+                                     i * omega * m.damping.cast<std::complex<double>>();
+  const auto& free = system.free_dofs();  // a fixed base's platform: held
+  Eigen::VectorXcd response = Eigen::VectorXcd::Zero(system.dof_count());
+  const Eigen::VectorXcd moving =
+      Eigen::MatrixXcd(impedance(free, free)).partialPivLu().solve(Eigen::VectorXcd(m.excitation(free)));
+  response(free) = moving;
+  return response;
+}
+
+Eigen::VectorXcd response_amplitude(const System& system, double omega, const Eigen::VectorXd& about) {
+  return response_amplitude(system, omega, operating_point(system, about));
+}
+
 DecayResult analyse_decay(const std::vector<double>& time, const std::vector<double>& signal) {
   const auto n = signal.size();
   if (n < 16) throw meshes::InputError("the decay record is too short to analyse");
@@ -231,31 +268,9 @@ std::vector<EigenMode> eigen_analysis(const System& system) {
     Eigen::MatrixXd shapes;  ///< columns mass-normalised: φᵀ (M + A(ω)) φ = 1
     Eigen::MatrixXd mass;
   };
-  // About a turning rotor: its static balance (the blades bent by the thrust and the spin), the
-  // rotor frozen there, the stiffness the tangent of the whole generalized force (centrifugal
-  // stiffening, aerodynamic stiffness) and the mass the tree's at the balance and the pitch.
-  const bool turning = rotor_turns(system);
-  const Eigen::VectorXd about = turning ? static_equilibrium(system).offsets : linearisation_point(system);
-  Eigen::MatrixXd tangent, bent_mass;
-  if (turning) {
-    const State s = balance_state(system, about);
-    RatesWorkspace workspace;
-    tangent = Eigen::MatrixXd::Zero(system.dof_count(), system.dof_count());
-    tangent(free, free) = tangent_stiffness(system, s, about, free, workspace);
-    // The rotor's azimuth: the forces are periodic in it, so over a revolution their derivative by
-    // it is zero (its rigid turn a mode without stiffness, not the frozen azimuth's 3P ripple).
-    if (const int rotor = system.structure().find_dof("GenDOF"); rotor >= 0) tangent.col(rotor).setZero();
-    Eigen::VectorXd pitch;
-    system.prescribed_inputs(s.discrete, pitch);
-    const auto& structure = system.structure();
-    bent_mass = structure.mass_matrix(about, pitch) - structure.mass_matrix(Eigen::VectorXd::Zero(system.dof_count()));
-  }
+  const OperatingPoint point = operating_point(system);
   const auto modes_at = [&](double omega) {
-    LinearModel m = system.linearize(omega, about);
-    if (turning) {
-      m.stiffness = tangent;
-      m.mass += bent_mass;
-    }
+    const LinearModel m = linear_model(system, omega, point);
     const Eigen::MatrixXd mass = m.mass(free, free);
     const Eigen::EigenSolver<Eigen::MatrixXd> solver(mass.lu().solve(Eigen::MatrixXd(m.stiffness(free, free))));
     Modes out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(n, n), mass};

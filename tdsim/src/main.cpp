@@ -288,14 +288,18 @@ int run_decay(const Common& c, const std::string& dof, double offset, double dur
   return 0;
 }
 
+/// What eig and rao linearise about when the rotor turns (tdsim::operating_point).
+void note_turning_rotor(const tdsim::System& system, bool quiet) {
+  if (quiet || !tdsim::rotor_turns(system)) return;
+  fmt::print(stderr,
+             "tdsim: about the turning rotor's static balance, the rotor frozen at its starting azimuth: the "
+             "centrifugal and aerodynamic stiffness in C, the gyroscopic and aerodynamic damping left out\n");
+}
+
 int run_eig(const Common& c, double wind) {
   const tdsim::System system(still_water(at_wind(tdsim::load_model_config(c.model, c.overrides), wind)));
   print_notes(system, c.quiet);
-  if (!c.quiet && tdsim::rotor_turns(system)) {
-    fmt::print(stderr,
-               "tdsim: about the turning rotor's static balance, the rotor frozen at its starting azimuth: the "
-               "centrifugal and aerodynamic stiffness in C, the gyroscopic and aerodynamic damping left out\n");
-  }
+  note_turning_rotor(system, c.quiet);
   const auto modes = tdsim::eigen_analysis(system);
   meshes::JsonWriter j;
   j.begin_object().key("modes").begin_array();
@@ -339,8 +343,9 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
     throw meshes::InputError(
         fmt::format("{}: rao is the response to waves; a fixed base (base: fixed) has no sea", c.model));
   print_notes(system, c.quiet);
+  note_turning_rotor(system, c.quiet);
   meshes::JsonWriter j;
-  const Eigen::VectorXd about = tdsim::linearisation_point(system);
+  const tdsim::OperatingPoint point = tdsim::operating_point(system);
   j.begin_object().field("per", "m of wave amplitude").field("angle_unit", "deg").key("rao").begin_array();
   if (!c.json) fmt::print("per metre of wave amplitude; amplitude (m or deg) and phase (deg) relative to Wave1Elev\n");
   for (double period : periods) {
@@ -353,7 +358,7 @@ int run_rao(const Common& c, const std::vector<double>& periods) {
                  "extrapolations\n",
                  period, 2.0 * pi / table(table.size() - 1), 2.0 * pi / table(0));
     }
-    const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega, about);
+    const Eigen::VectorXcd r = tdsim::response_amplitude(system, omega, point);
     j.begin_object().field("period", period).field("omega", omega);
     std::string line = fmt::format("T = {:7.3f} s:", period);
     for (int k = 0; k < system.dof_count(); ++k) {

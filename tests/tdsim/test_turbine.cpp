@@ -18,6 +18,7 @@
 #include "tdsim/aero/tower_influence.hpp"
 #include "tdsim/analysis.hpp"
 #include "tdsim/simulation.hpp"
+#include "tdsim/structure/beam.hpp"
 #include "tdsim/structure/turbine_structure.hpp"
 #include "tdsim/system.hpp"
 #include "tdsim/turbine/turbine.hpp"
@@ -571,6 +572,40 @@ TEST(Turbine, StaticAboutTheTurningFlexibleRotorIsTheTimeDomainsMean) {
     EXPECT_NEAR(static_flap, flap, 0.02 * std::abs(flap)) << wind;
     EXPECT_NEAR(static_tower, tower, 0.02 * std::abs(tower)) << wind;
   }
+}
+
+// `eig` about the turning rotor (the tangent of the whole generalized force): the land turbine with
+// its generator free in still air, turning at 12.1 rpm against parked. The three first flap modes'
+// ω² rise by three times what the blade's own beam, spinning (tdsim/structure/beam.hpp: finite
+// elements with the centrifugal tension, an independent route), gains — Southwell's law — within 6 %
+// (−4.5 % measured: the coned rotor, the tower and the drivetrain coupled in).
+TEST(Turbine, EigAboutTheTurningRotorStiffensTheFlapModesAsTheSpinningBeam) {
+  const double speed = 12.1 * std::numbers::pi / 30.0;
+  const auto flap_squares = [&](double rpm_value) {
+    const auto config = tdsim::load_model_config(
+        test::source_dir() / "examples/nrel5mw/land.yaml",
+        {"turbine.dofs=[TwFADOF1, TwSSDOF1, TwFADOF2, TwSSDOF2, YawDOF, GenDOF, DrTrDOF, FlapDOF1_1, FlapDOF2_1, "
+         "EdgeDOF_1, FlapDOF1_2, FlapDOF2_2, EdgeDOF_2, FlapDOF1_3, FlapDOF2_3, EdgeDOF_3]",
+         fmt::format("turbine.initial_rotor_speed_rpm={}", rpm_value), "initial={}"});
+    const tdsim::System system(config);
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& mode : tdsim::eigen_analysis(system)) {
+      if (!system.dof_names()[std::size_t(mode.dominant)].starts_with("FlapDOF1")) continue;
+      sum += mode.omega_squared;
+      ++count;
+    }
+    EXPECT_EQ(count, 3);
+    return sum;
+  };
+  const double rise = flap_squares(12.1) - flap_squares(0.0);
+  const auto beam_square = [&](double omega) {
+    const double w = tdsim::beam_modes(nrel5mw().blade_beam(true, omega), 1).frequencies[0];
+    return w * w;
+  };
+  const double expected = 3.0 * (beam_square(speed) - beam_square(0.0));
+  fmt::print("first flap modes' ω² rise {:.4f} rad²/s², the spinning beam's × 3 {:.4f}\n", rise, expected);
+  EXPECT_NEAR(rise, expected, 0.06 * expected);
 }
 
 TEST(Turbine, ElasticSystemConservesEnergyWithoutDamping) {

@@ -12,8 +12,24 @@ namespace tdsim {
 
 /// Where rao and eig linearise: the still-water equilibrium when the mooring is nonlinear, else q = 0.
 Eigen::VectorXd linearisation_point(const System& system);
+/// Where rao and eig linearise, and what a turning rotor changes there: about its static balance,
+/// the rotor frozen at its starting azimuth, C the tangent −∂Q/∂q of the whole generalized force
+/// (centrifugal stiffening, aerodynamic stiffness; the azimuth's column zero, the derivative of
+/// forces periodic in it averaged over a revolution) and M the tree's at the bent blades and the
+/// pitch; the gyroscopic and aerodynamic damping are left out (no multi-blade transform).
+struct OperatingPoint {
+  Eigen::VectorXd offsets;  ///< m, rad
+  bool turning = false;
+  Eigen::MatrixXd stiffness;    ///< turning: the tangent (N/m, N m/rad), zero on the held DOFs
+  Eigen::MatrixXd mass_change;  ///< turning: M(offsets, pitch) − M(0)
+};
+/// At `about` (empty: the turning rotor's static balance, else linearisation_point).
+OperatingPoint operating_point(const System& system, const Eigen::VectorXd& about = {});
+/// System::linearize at the point, with a turning rotor's stiffness and mass.
+LinearModel linear_model(const System& system, double omega, const OperatingPoint& point);
 /// q̂(ω) per metre of wave amplitude: (−ω²(M + A(ω)) + iω(B(ω) + B_lin) + C) q̂ = X(ω, β), linearised
-/// about `about` (empty: linearisation_point).
+/// at `point`, or about `about` (empty: operating_point's).
+Eigen::VectorXcd response_amplitude(const System& system, double omega, const OperatingPoint& point);
 Eigen::VectorXcd response_amplitude(const System& system, double omega, const Eigen::VectorXd& about = {});
 
 struct StaticResult {
@@ -56,10 +72,8 @@ struct EigenMode {
 const char* kind_name(EigenMode::Kind kind);
 /// Undamped modes of (M + A(ω), C), A iterated to ω = ω_n for every mode (each followed by its
 /// shape, the modal assurance criterion against the previous iterate); sorted by λ = ω², so the
-/// unstable modes come first, then those without stiffness, then the oscillating ones. With the
-/// rotor turning: about its static balance, the rotor frozen at its starting azimuth, C the tangent
-/// −∂Q/∂q there (centrifugal stiffening, aerodynamic stiffness), M the tree's there; the gyroscopic
-/// and aerodynamic damping are left out (no multi-blade transform).
+/// unstable modes come first, then those without stiffness, then the oscillating ones; at
+/// operating_point (a turning rotor's balance).
 std::vector<EigenMode> eigen_analysis(const System& system);
 
 }  // namespace tdsim

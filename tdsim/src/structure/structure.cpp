@@ -255,55 +255,6 @@ Eigen::Vector3d Structure::carried_position(int frame, const Eigen::VectorXd& q,
   return m.origin + m.rotation * (rest - carried_origins_[std::size_t(frame)]);
 }
 
-Eigen::Matrix<double, 6, 1> Structure::carried_weight_and_inertia(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                                                  const Eigen::VectorXd& acceleration,
-                                                                  const Eigen::VectorXd& u,
-                                                                  const Eigen::Vector3d& point, int member) const {
-  CarriedFrames motions;
-  carried_motions(q, v, u, motions);
-  const auto& frames = motions.frames;
-  Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
-  const Eigen::Vector3d g(0.0, 0.0, -gravity_);
-  const auto add = [&](double m, const Eigen::Vector3d& at, const Eigen::Vector3d& a) {
-    const Eigen::Vector3d f = m * (g - a);
-    w.head<3>() += f;
-    w.tail<3>() += (at - point).cross(f);
-  };
-  if (member < 0) {
-    for (const auto& b : carried_.bodies) {
-      const FrameMotion& f = frames[std::size_t(b.frame)];
-      const FrameMotion p = point_of(f, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
-      add(b.mass.mass, p.origin, p.jacobian.topRows<3>() * acceleration + p.bias.head<3>());
-      const Eigen::Matrix3d inertia = f.rotation * b.mass.inertia * f.rotation.transpose();
-      const Eigen::Vector3d omega = p.velocity.tail<3>();
-      const Eigen::Vector3d alpha = p.jacobian.bottomRows<3>() * acceleration + p.bias.tail<3>();
-      w.tail<3>() -= inertia * alpha + omega.cross(inertia * omega);
-    }
-  }
-  for (std::size_t index = 0; index < carried_.members.size(); ++index) {
-    if (member >= 0 && static_cast<int>(index) != member) continue;
-    // Each point's acceleration: the base's, α × ρ + ω × (ω × ρ), 2 ω × R ṙ, R B̃ q̈ and R e q̇ᵀ S q̇.
-    const FlexibleMember& m = carried_.members[index];
-    const FrameMotion& base = frames[std::size_t(m.frame)];
-    const Eigen::Index k = m.deflection.front().cols(), first = hydro_dofs_ + m.first_dof;
-    const Eigen::VectorXd qb = q.segment(first, k), vb = v.segment(first, k), ab = acceleration.segment(first, k);
-    const Eigen::Matrix3d& r = base.rotation;
-    const Eigen::Vector3d omega = base.velocity.tail<3>();
-    const Eigen::Vector3d alpha = base.jacobian.bottomRows<3>() * acceleration + base.bias.tail<3>();
-    const Eigen::Vector3d origin = base.jacobian.topRows<3>() * acceleration + base.bias.head<3>();
-    const Eigen::Vector3d axis = r * m.shortening_axis;
-    for (std::size_t p = 0; p < m.masses.size(); ++p) {
-      const Eigen::VectorXd sq = m.shortening[p] * qb;
-      const Eigen::Vector3d rho = r * (m.rest[p] + m.deflection[p] * qb) + 0.5 * qb.dot(sq) * axis;
-      const Eigen::Matrix<double, 3, Eigen::Dynamic> map = r * m.deflection[p] + axis * sq.transpose();
-      const Eigen::Vector3d a = origin + alpha.cross(rho) + omega.cross(omega.cross(rho)) +
-                                2.0 * omega.cross(map * vb) + map * ab + vb.dot(m.shortening[p] * vb) * axis;
-      add(m.masses[p], base.origin + rho, a);
-    }
-  }
-  return w;
-}
-
 Structure::JointMotion Structure::joint_motion(int component, const Eigen::VectorXd& q) const {
   JointMotion m;
   for (const auto& a : joint_axes_[std::size_t(component)]) {
@@ -571,7 +522,69 @@ void sum_member(const Structure::MemberMoments& t, Eigen::Index size, const Eige
   }
 }
 
+/// sum_member on the block's size (fixed sizes for 2–4 DOFs).
+void sum_member(const Structure::MemberMoments& t, const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& v, const Eigen::Vector3d& omega, const Eigen::Vector3d& alpha,
+                const Eigen::Vector3d& a0, bool gravity_only, Structure::MemberSums& sums) {
+  switch (t.k) {
+    case 2:
+      return sum_member<2>(t, 2, q, v, omega, alpha, a0, gravity_only, sums);
+    case 3:
+      return sum_member<3>(t, 3, q, v, omega, alpha, a0, gravity_only, sums);
+    case 4:
+      return sum_member<4>(t, 4, q, v, omega, alpha, a0, gravity_only, sums);
+    default:
+      return sum_member<Eigen::Dynamic>(t, t.k, q, v, omega, alpha, a0, gravity_only, sums);
+  }
+}
+
 }  // namespace
+
+Eigen::Matrix<double, 6, 1> Structure::carried_weight_and_inertia(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                                                                  const Eigen::VectorXd& acceleration,
+                                                                  const Eigen::VectorXd& u,
+                                                                  const Eigen::Vector3d& point, int member) const {
+  CarriedFrames motions;
+  carried_motions(q, v, u, motions);
+  const auto& frames = motions.frames;
+  Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
+  const Eigen::Vector3d g(0.0, 0.0, -gravity_);
+  if (member < 0) {
+    for (const auto& b : carried_.bodies) {
+      const FrameMotion& f = frames[std::size_t(b.frame)];
+      const FrameMotion p = point_of(f, b.mass.cog - carried_origins_[std::size_t(b.frame)]);
+      const Eigen::Vector3d force = b.mass.mass * (g - (p.jacobian.topRows<3>() * acceleration + p.bias.head<3>()));
+      w.head<3>() += force;
+      w.tail<3>() += (p.origin - point).cross(force);
+      const Eigen::Matrix3d inertia = f.rotation * b.mass.inertia * f.rotation.transpose();
+      const Eigen::Vector3d omega = p.velocity.tail<3>();
+      const Eigen::Vector3d alpha = p.jacobian.bottomRows<3>() * acceleration + p.bias.tail<3>();
+      w.tail<3>() -= inertia * alpha + omega.cross(inertia * omega);
+    }
+  }
+  for (std::size_t index = 0; index < carried_.members.size(); ++index) {
+    if (member >= 0 && static_cast<int>(index) != member) continue;
+    // The member's sums with the base's whole acceleration (J q̈ + J̇ q̇) for its bias, and its own
+    // block's q̈ through Σ m B̃ and Σ m r × B̃: Σ m a and Σ m r × a in the base's axes.
+    const FlexibleMember& m = carried_.members[index];
+    const FrameMotion& base = frames[std::size_t(m.frame)];
+    const Eigen::Index k = m.deflection.front().cols(), first = hydro_dofs_ + m.first_dof;
+    const Eigen::Matrix3d& r = base.rotation;
+    const Eigen::Vector3d omega = r.transpose() * base.velocity.tail<3>();
+    const Eigen::Vector3d alpha = r.transpose() * (base.jacobian.bottomRows<3>() * acceleration + base.bias.tail<3>());
+    const Eigen::Vector3d origin = r.transpose() * (base.jacobian.topRows<3>() * acceleration + base.bias.head<3>());
+    MemberSums sums;
+    sum_member(member_moments_[index], q.segment(first, k), v.segment(first, k), omega, alpha, origin, false, sums);
+    const auto ab = acceleration.segment(first, k);
+    const Eigen::Vector3d inertial = r * (sums.net_force + sums.top * ab);
+    const Eigen::Vector3d inertial_moment = r * (sums.net_moment + sums.bottom * ab);
+    const Eigen::Vector3d first_moment = r * sums.first_moment;
+    const Eigen::Vector3d force = sums.total * g - inertial;
+    w.head<3>() += force;
+    w.tail<3>() += first_moment.cross(g) - inertial_moment + (base.origin - point).cross(force);
+  }
+  return w;
+}
 
 namespace {
 
@@ -636,19 +649,7 @@ Structure::MemberWrench Structure::member_sums(std::size_t index, const FrameMot
   const Eigen::Vector3d origin_acceleration =
       rotation.transpose() * ((gravity_only ? Eigen::Vector3d::Zero() : Eigen::Vector3d(base.bias.head<3>())) +
                               Eigen::Vector3d(0.0, 0.0, gravity_));
-  switch (k) {
-    case 2:
-      sum_member<2>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
-      break;
-    case 3:
-      sum_member<3>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
-      break;
-    case 4:
-      sum_member<4>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
-      break;
-    default:
-      sum_member<Eigen::Dynamic>(moments, k, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
-  }
+  sum_member(moments, qb, vb, omega, alpha, origin_acceleration, gravity_only, sums);
   force.segment(first, k) -= sums.block_force;
   MemberWrench wrench;
   wrench << rotation * sums.net_force, rotation * sums.net_moment;
