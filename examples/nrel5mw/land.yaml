@@ -16,6 +16,7 @@ turbine:
          EdgeDOF_2, FlapDOF1_3, FlapDOF2_3, EdgeDOF_3]
   initial_rotor_speed_rpm: 0
   initial_pitch_deg: 0
+  tower_mode_shapes: elastodyn   # the file's polynomials, FAST's own (with the blades' beam modes: every mode of table 9-1 within 3 %)
 initial: {TwFADOF1: 0.3}
 simulation: {duration: 60, dt: 0.0125, integrator: rk4}
 output: {file: ../../out/nrel5mw/land.out, dt: 0.05}

@@ -72,8 +72,9 @@ TEST(TdsimCli, EigenPeriodsAgreeWithFreeDecay) {
 // The land NREL 5 MW of examples/nrel5mw/land.yaml: a fixed base (no substructure, no sea), parked,
 // the generator locked, 15 DOFs. `eig`'s first tower and drivetrain modes against FAST's full-system
 // frequencies, Jonkman, Butterfield, Musial, Scott (2009), NREL/TP-500-38060, table 9-1: fore-aft
-// 0.3240 Hz, side-side 0.3120 Hz, drivetrain 0.6205 Hz — within 3.5 % (tdsim's beam shapes of the
-// tower, as TurbineStructure.LandTurbineFrequenciesMatchFast finds them); the tower's fore-aft free
+// 0.3240 Hz, side-side 0.3120 Hz, drivetrain 0.6205 Hz — within 3 % (the example's ElastoDyn tower
+// shapes with the blades' beam modes, as TurbineStructure.LandTurbineFrequenciesMatchFast; 0.2 %,
+// 0.8 %, 0.3 % measured); the tower's fore-aft free
 // decay in the time domain at `eig`'s period within 1 %; `run` writes neither a sea's nor a
 // platform's channels; what a fixed base cannot have is one sentence.
 TEST(TdsimCli, LandTurbineStandsOnAFixedBase) {
@@ -90,9 +91,9 @@ TEST(TdsimCli, LandTurbineStandsOnAFixedBase) {
       return std::nan("");
     return 1.0 / std::stod(m[1]);
   };
-  EXPECT_NEAR(frequency("TwFADOF1"), 0.3240, 0.035 * 0.3240);
-  EXPECT_NEAR(frequency("TwSSDOF1"), 0.3120, 0.035 * 0.3120);
-  EXPECT_NEAR(frequency("DrTrDOF"), 0.6205, 0.035 * 0.6205);
+  EXPECT_NEAR(frequency("TwFADOF1"), 0.3240, 0.03 * 0.3240);
+  EXPECT_NEAR(frequency("TwSSDOF1"), 0.3120, 0.03 * 0.3120);
+  EXPECT_NEAR(frequency("DrTrDOF"), 0.6205, 0.03 * 0.6205);
   EXPECT_EQ(eig.out.find("\"surge\""), std::string::npos) << "the held DOFs are not modes";
 
   const auto decay = test::run_tool("tdsim", "decay " + land + " --dof TwFADOF1 --offset 0.3 --duration 60 --json");

@@ -111,7 +111,8 @@ TEST(TurbineStructure, LandTowerFrequenciesMatchFast) {
 // asymmetric flap mode (1.998 Hz, 3.3 %; ElastoDyn puts the flapwise stiffness on the chord-normal
 // curvature, tdsim on the principal axes'). On tdsim's own beam modes the blades and the drivetrain
 // are within 3 %; the tower's shapes, made with the rigid rotor's inertia on top, give its first
-// modes within 3.5 % and its second ones (3.03, 3.20 Hz) above FAST's.
+// modes within 3.5 % and its second ones (3.03, 3.20 Hz) above FAST's. On ElastoDyn's tower shapes
+// with the blades' beam modes every mode is within 3 % (2.2 % the largest).
 TEST(TurbineStructure, LandTurbineFrequenciesMatchFast) {
   std::vector<std::string> dofs = {"TwFADOF1", "TwSSDOF1", "TwFADOF2", "TwSSDOF2", "DrTrDOF"};
   dofs.insert(dofs.end(), every_dof.begin() + 7, every_dof.end());
@@ -129,9 +130,19 @@ TEST(TurbineStructure, LandTurbineFrequenciesMatchFast) {
                                                            {"FlapDOF2 collective", {2.0205}},
                                                            {"TwFADOF2", {2.9003}},
                                                            {"TwSSDOF2", {2.9361}}};
-  for (const bool elastodyn : {true, false}) {
+  // The shapes: ElastoDyn's everywhere, tdsim's beam modes everywhere, and ElastoDyn's tower with the
+  // beam's blades (`tower_mode_shapes: elastodyn`, `blade_mode_shapes: beam`).
+  struct Shapes {
+    const char* label;
+    bool tower, blades;  // ElastoDyn's
+  };
+  for (const auto& [label, elastodyn_tower, elastodyn_blades] :
+       {Shapes{"elastodyn", true, true}, Shapes{"beam", false, false},
+        Shapes{"elastodyn tower, beam blades", true, false}}) {
+    const bool elastodyn = elastodyn_tower && elastodyn_blades;
     auto config = land_turbine(dofs);
-    config.elastodyn_tower_shapes = config.elastodyn_blade_shapes = elastodyn;
+    config.elastodyn_tower_shapes = elastodyn_tower;
+    config.elastodyn_blade_shapes = elastodyn_blades;
     const tdsim::Superstructure carried = tdsim::turbine_superstructure(config, 9.80665);
     const tdsim::Structure s(platform(), {}, {}, 9.80665, carried);
     const FixedBase f = fixed_base(s);
@@ -162,11 +173,13 @@ TEST(TurbineStructure, LandTurbineFrequenciesMatchFast) {
       ASSERT_GE(found[name].size(), values.size()) << name;
       for (std::size_t i = 0; i < values.size(); ++i) {
         const double ours = found[name][i], error = ours / values[i] - 1.0;
-        std::cout << (elastodyn ? "elastodyn " : "beam ") << name << " " << i << ": " << ours << " Hz against "
-                  << values[i] << " (" << 100.0 * error << " %)\n";
-        RecordProperty((elastodyn ? "elastodyn " : "beam ") + name + " " + std::to_string(i), std::to_string(ours));
+        std::cout << label << " " << name << " " << i << ": " << ours << " Hz against " << values[i] << " ("
+                  << 100.0 * error << " %)\n";
+        RecordProperty(std::string(label) + " " + name + " " + std::to_string(i), std::to_string(ours));
         const bool tower = name.starts_with("Tw");
-        if (elastodyn) {
+        if (elastodyn_tower && !elastodyn_blades) {
+          EXPECT_LT(std::abs(error), 0.03) << label << " " << name << " " << i;
+        } else if (elastodyn) {
           EXPECT_LT(std::abs(error), name == "FlapDOF2 asymmetric" && i == 1 ? 0.035 : 0.03) << name << " " << i;
         } else if (!tower) {
           EXPECT_LT(std::abs(error), 0.03) << name << " " << i;
