@@ -248,8 +248,9 @@ ElementSolution BladeElementMomentum::solve(std::size_t node, const ElementInflo
   // Through a disc turning in still air, or an element moving downwind almost as fast as the wind
   // (λ_r beyond 1000, where a turbine's stays below ~30), the momentum balance's induction factor
   // grows without bound (a hovering rotor, which BEM does not describe): there, as outside the
-  // working quadrant, the airfoil alone.
-  const bool working = vy > 0.0 && vx > 1e-3 * vy;
+  // working quadrant, the airfoil alone. So without a wind through the disc: a parked blade's own
+  // vibration in still air drives no wake (its induction, held for a step, fed the vibration).
+  const bool working = vy > 0.0 && vx > 1e-3 * vy && inflow.wind.x() > 1e-3 * vy;
   if (!working) {
     // Outside the turbine's working quadrant (reversed or tangential-less flow: a parked or
     // backwards-turning rotor): the airfoil alone, without induction.
