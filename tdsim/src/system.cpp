@@ -321,12 +321,13 @@ void System::rates(const ContinuousState& s, const std::vector<std::any>& discre
     components_[k]->add_loads(c, s.x.segment(offset, count), discrete[k], loads, state_rates.segment(offset, count),
                               w.buffer);
   }
-  if (config_.base == Base::Floating) {
+  if (free_dofs_.size() == std::size_t(dof_count())) {
     w.factor.compute(w.mass);
     acceleration = w.force;
     w.factor.solveInPlace(acceleration);
     return;
   }
+  // Some DOFs held (a fixed base): M_ff q̈_f = Q_f, q̈ = 0 on the held ones.
   w.free_mass = w.mass(free_dofs_, free_dofs_);
   w.free_force = w.force(free_dofs_);
   w.factor.compute(w.free_mass);

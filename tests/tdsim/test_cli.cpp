@@ -123,6 +123,8 @@ TEST(TdsimCli, LandTurbineStandsOnAFixedBase) {
   expect("run " + land + " --set base=anchored", "unknown base 'anchored' (expected floating or fixed)");
   expect("run " + land + " --set hydro.database=x", "without a substructure or a sea: remove 'hydro'");
   expect("run " + oc3_arguments(dir, "--set base=fixed"), "remove 'substructure'");
+  expect("static " + land + " --wind 0", "--wind: expected a wind speed > 0 m/s, got 0");
+  expect("eig " + oc3_arguments(dir, "--wind 8"), "--wind: the model has no turbine");
 }
 
 TEST(TdsimCli, StaticOffsetsBalanceTheMooringForce) {

@@ -125,7 +125,8 @@ Structure::Structure(const meshes::Substructure& substructure, const std::vector
   Body platform{substructure.components.front().name, 0, {}};
   for (int c = 0; c < static_cast<int>(substructure.components.size()); ++c) {
     const auto& comp = substructure.components[c];
-    if (!comp.mass || (!comp.joint && comp.mass->mass == 0.0)) continue;  // a fixed base's ground: massless
+    // A massless part of the platform adds nothing (a fixed base's ground is one).
+    if (!comp.mass || (!comp.joint && comp.mass->mass == 0.0)) continue;
     if (comp.joint) {
       bodies_.push_back({comp.name, c, *comp.mass});
     } else {
@@ -396,7 +397,7 @@ Eigen::Vector3d vee(const Eigen::Matrix3d& skew) { return {skew(2, 1), skew(0, 2
 /// each sum is expanded in q and q̇: Y_c = Σ m B̃_c rᵀ gives the bottom couplings (its skew part), the
 /// Coriolis moment (X = Σ_c q̇_c Y_c) and the centripetal block force.
 template <int K>
-void sum_member(const Structure::MemberMoments& t, Eigen::Index size, const Eigen::Ref<const Eigen::VectorXd>& qin,
+void sum_member(const Structure::MemberMoments& t, const Eigen::Ref<const Eigen::VectorXd>& qin,
                 const Eigen::Ref<const Eigen::VectorXd>& vin, const Eigen::Vector3d& omega,
                 const Eigen::Vector3d& alpha, const Eigen::Vector3d& a0, bool gravity_only,
                 Structure::MemberSums& sums) {
@@ -404,7 +405,7 @@ void sum_member(const Structure::MemberMoments& t, Eigen::Index size, const Eige
   using Vector = Eigen::Matrix<double, K, 1, 0, Max, 1>;
   using Square = Eigen::Matrix<double, K, K, 0, Max, Max>;
   using Columns = Eigen::Matrix<double, 3, K, 0, 3, Max>;
-  const Eigen::Index k = K == Eigen::Dynamic ? size : K;
+  const Eigen::Index k = K == Eigen::Dynamic ? t.k : K;
   const Vector q = qin;
   const Eigen::Vector3d& e = t.axis;
   const Vector sq = t.s * q;  // Σ m S q
@@ -528,13 +529,13 @@ void sum_member(const Structure::MemberMoments& t, const Eigen::Ref<const Eigen:
                 const Eigen::Vector3d& a0, bool gravity_only, Structure::MemberSums& sums) {
   switch (t.k) {
     case 2:
-      return sum_member<2>(t, 2, q, v, omega, alpha, a0, gravity_only, sums);
+      return sum_member<2>(t, q, v, omega, alpha, a0, gravity_only, sums);
     case 3:
-      return sum_member<3>(t, 3, q, v, omega, alpha, a0, gravity_only, sums);
+      return sum_member<3>(t, q, v, omega, alpha, a0, gravity_only, sums);
     case 4:
-      return sum_member<4>(t, 4, q, v, omega, alpha, a0, gravity_only, sums);
+      return sum_member<4>(t, q, v, omega, alpha, a0, gravity_only, sums);
     default:
-      return sum_member<Eigen::Dynamic>(t, t.k, q, v, omega, alpha, a0, gravity_only, sums);
+      return sum_member<Eigen::Dynamic>(t, q, v, omega, alpha, a0, gravity_only, sums);
   }
 }
 
