@@ -124,6 +124,9 @@ TEST(TdsimCli, LandTurbineStandsOnAFixedBase) {
   expect("run " + land + " --set hydro.database=x", "without a substructure or a sea: remove 'hydro'");
   expect("run " + oc3_arguments(dir, "--set base=fixed"), "remove 'substructure'");
   expect("static " + land + " --wind 0", "--wind: expected a wind speed > 0 m/s, got 0");
+  std::ofstream(dir / "bare.yaml") << "name: bare\nbase: fixed\nsimulation: {duration: 10, dt: 0.0125}\n"
+                                      "output: {file: bare.out}\n";
+  expect("run " + (dir / "bare.yaml").string(), "bare.yaml:2: base: a fixed base carries a turbine");
   expect("eig " + oc3_arguments(dir, "--wind 8"), "--wind: the model has no turbine");
 }
 
