@@ -25,7 +25,7 @@ output: pitching
 YAML
 OMP_NUM_THREADS=2 build/bin/bemgen "$work/case.yaml" --quiet
 sed -e "s|database: ../../out/windwec/pitching|database: $work/pitching|" -e "s|substructure: substructure-pitching.yaml|substructure: $work/substructure-pitching.yaml|" \
-    -e "s|file: ../../out/windwec/pitching.out|file: $work/pitching.out|" examples/windwec/hydro-pitching.yaml |
+    -e "s|file: ../../out/windwec/hydro-pitching.out|file: $work/pitching.out|" examples/windwec/hydro-pitching.yaml |
   awk '/^mooring:/ {skip = 1} /^waves:/ {skip = 0} !skip' >"$work/model.yaml"
 # The linear OC3 mooring (the catenary needs a seabed, and scripts/bench_tdsim_mooring.sh measures it).
 cat >>"$work/model.yaml" <<'YAML'

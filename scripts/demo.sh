@@ -3,7 +3,10 @@
 # OC3-Hywind spar, 320 m of water) — mesh (meshes), generalized mode (shapefn: shape functions, T,
 # mass matrix, gravity stiffness, clearance over ±0.3 rad), WAMIT-format database (bemgen, finite
 # depth), and a 1-hour JONSWAP simulation with the PTO on the hinge (tdsim) — then the OC3 spar alone:
-# its database and a regular-wave run with its frequency-domain response. Outputs go to out/.
+# its database and a regular-wave run with its frequency-domain response; then the paper's whole
+# WindWEC study in its short version (scripts/windwec.sh --quick: coarse meshes, 300 s cases, both
+# variants and the isolated FOWT with the elastic turbine, figures and a report). Outputs go to out/
+# and results/windwec-quick/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SETUP_TARGETS="meshes_cli shapefn_cli bemgen_cli tdsim_cli" bash scripts/setup.sh  # the executables, not the tests
@@ -19,6 +22,9 @@ build/bin/meshes build examples/oc3/substructure.yaml -o out/oc3/oc3.gdf >/dev/n
 build/bin/bemgen examples/oc3/bemgen.yaml --quiet
 build/bin/tdsim run examples/oc3/regular.yaml
 build/bin/tdsim rao examples/oc3/regular.yaml --periods 6 10 15 20 --quiet
-echo "demo: time series in out/windwec/pitching.out and out/oc3/oc3-regular.out (OpenFAST layout),"
+bash scripts/windwec.sh --quick
+echo "demo: time series in out/windwec/hydro-pitching.out and out/oc3/oc3-regular.out (OpenFAST layout),"
 echo "      statistics beside them (.summary.yaml); the WAMIT databases out/windwec/pitching.1 .3 .hst"
-echo "      (+ .yaml) and out/oc3/oc3.*; open out/windwec/pitching-modes.vtk in ParaView."
+echo "      (+ .yaml) and out/oc3/oc3.*; open out/windwec/pitching-modes.vtk in ParaView;"
+echo "      the short WindWEC study: results/windwec-quick/report.md (figures beside it; the full one:"
+echo "      scripts/windwec.sh)."

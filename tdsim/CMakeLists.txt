@@ -13,17 +13,20 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/wind/wind_field.cpp src/aero/aerodyn_files.cpp src/aero/bem.cpp src/aero/polar.cpp
                   src/aero/rotor.cpp src/aero/tower_influence.cpp src/aero/dynamic_stall.cpp
                   src/aero/dynamic_inflow.cpp src/control/baseline_controller.cpp src/control/discon_controller.cpp
-                  src/turbine/turbine.cpp src/turbine/turbine_definition.cpp)
+                  src/turbine/turbine.cpp src/turbine/turbine_definition.cpp src/batch/study.cpp src/batch/batch.cpp)
 target_include_directories(tdsim PUBLIC include)
+set_source_files_properties(src/batch/batch.cpp PROPERTIES COMPILE_DEFINITIONS TDSIM_VERSION="${PROJECT_VERSION}")
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.
 target_link_libraries(tdsim PUBLIC shapefn wamit_format PRIVATE project_options PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
 # The lumped-mass lines' loops over segments and nodes vectorize only when sqrt need not set errno
 # (no argument there is negative).
 set_source_files_properties(src/mooring/lumped_mooring.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
-add_executable(tdsim_cli src/main.cpp)
+# The CLI alone speaks MPI (mpirun -n K tdsim batch study.yaml: ranks take cases from rank 0).
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(tdsim_cli src/main.cpp src/batch/mpi_exchange.cpp)
 set_target_properties(tdsim_cli PROPERTIES OUTPUT_NAME tdsim)
-target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11)
+target_link_libraries(tdsim_cli PRIVATE tdsim project_options CLI11::CLI11 MPI::MPI_CXX)
 
 # Benchmark of the radiation memory (scripts/bench_tdsim_radiation.sh); not built by default.
 add_executable(bench_tdsim_radiation EXCLUDE_FROM_ALL bench/bench_radiation.cpp)

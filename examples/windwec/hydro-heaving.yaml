@@ -32,4 +32,4 @@ mooring:  # the paper's lines (table 1: 902.2 m, 0.09 m, 58 kg/m, EA 384,243 kN)
   repeat: {count: 3, angle_deg: 120}
 waves: {type: jonswap, hs: 3.6, tp: 10.2, gamma: 3.3, heading_deg: 0, seed: 1}
 simulation: {duration: 3600, dt: 0.0125, integrator: rk4, ramp: 20, discard: 100}
-output: {file: ../../out/windwec/heaving.out, dt: 0.05}
+output: {file: ../../out/windwec/hydro-heaving.out, dt: 0.05}

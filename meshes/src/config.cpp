@@ -46,6 +46,15 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   }
 }
 
+std::string ConfigNode::as_flow_yaml() const {
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out.SetDoublePrecision(17);
+  out << node_;
+  return out.c_str();
+}
+
 ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& path,
                                                 const std::vector<std::string>& overrides) {
   ConfigNode root = load_file(path);

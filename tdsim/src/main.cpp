@@ -1,5 +1,6 @@
 // tdsim: the time-domain simulator's CLI (README "tdsim"). Subcommands run, static, decay, eig, rao
-// (each takes --set key=value and --json) and powercurve (a turbine file). Errors are one sentence and exit code 1.
+// (each takes --set key=value and --json), powercurve (a turbine file) and batch (a study file). Errors are one
+// sentence and exit code 1.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -9,13 +10,17 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
+#include "batch/mpi_exchange.hpp"
 #include "meshes/atomic_file.hpp"
 #include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/json.hpp"
 #include "tdsim/analysis.hpp"
+#include "tdsim/batch/batch.hpp"
+#include "tdsim/batch/study.hpp"
 #include "tdsim/model_config.hpp"
 #include "tdsim/mooring/catenary_mooring.hpp"
 #include "tdsim/simulation.hpp"
@@ -85,13 +90,29 @@ void write_line_shapes(meshes::AtomicOutputs& outputs, const std::filesystem::pa
   outputs.write(collection, [&](std::ostream& o) { tdsim::write_shapes_collection(o, files, times); });
 }
 
+/// The model in still water, keeping the wave heading (rao and eig take the excitation at it).
+tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
+  tdsim::Waves still;
+  still.heading_deg = config.waves.heading_deg;
+  config.waves = still;
+  return config;
+}
+
+/// Where a run or a decay starts before its own offsets: at rest (zero), or with `simulation.start:
+/// equilibrium` at the static balance of the model in still water.
+Eigen::VectorXd start_offsets(const tdsim::System& system) {
+  if (!system.config().simulation.start_at_equilibrium) return Eigen::VectorXd::Zero(system.dof_count());
+  return tdsim::static_equilibrium(tdsim::System(still_water(system.config()))).offsets;
+}
+
 int run(const Common& c) {
   const auto config = tdsim::load_model_config(c.model, c.overrides);
   const tdsim::System system(config);
   print_notes(system, c.quiet);
   auto options = tdsim::run_options(system);
   if (!c.quiet) options.progress = progress_printer();
-  const auto result = tdsim::simulate(system, system.initial_state(), options);
+  const auto start = system.initial_state(start_offsets(system) + system.initial_state().q);
+  const auto result = tdsim::simulate(system, start, options);
   meshes::AtomicOutputs outputs;
   outputs.write(config.output.file, [&](std::ostream& o) { tdsim::write_out(o, system, result); });
   outputs.write(statistics_path(config.output.file),
@@ -120,14 +141,6 @@ int run(const Common& c) {
                wave_memory_mb, config.output.file.string());
   }
   return 0;
-}
-
-/// The model in still water, keeping the wave heading (rao and eig take the excitation at it).
-tdsim::ModelConfig still_water(tdsim::ModelConfig config) {
-  tdsim::Waves still;
-  still.heading_deg = config.waves.heading_deg;
-  config.waves = still;
-  return config;
 }
 
 /// The model in a steady wind of `speed` m/s (NaN: as it is) with the rotor at that wind's operating
@@ -200,7 +213,9 @@ int run_static(const Common& c, bool solve, double wind) {
     j.begin_object().field("solved", solve).field("iterations", r.iterations).field("residual", r.residual);
     j.key("offsets").begin_object();
     for (const int k : system.free_dofs()) j.field(system.dof_names()[k], user_units(system, k, r.offsets[k]));
-    j.end_object().field("angle_unit", "deg").key("unrestrained").begin_object();
+    j.end_object().field("angle_unit", "deg").key("units").begin_object();
+    for (const int k : system.free_dofs()) j.field(system.dof_names()[k], unit_of(system, k));
+    j.end_object().key("unrestrained").begin_object();
     for (std::size_t i = 0; i < r.unrestrained.size(); ++i)
       j.field(system.dof_names()[std::size_t(r.unrestrained[i])], r.unrestrained_force[i]);
     j.end_object();
@@ -256,11 +271,12 @@ int run_decay(const Common& c, const std::string& dof, double offset, double dur
   }
   meshes::JsonWriter j;
   j.begin_object();
+  const Eigen::VectorXd balance = start_offsets(probe);
   for (int k : dofs) {
     const double given = std::isnan(offset) ? 1.0 : offset;  // m or deg
     const double value = probe.dof_is_rotation(k) ? given * pi / 180.0 : given;
-    Eigen::VectorXd offsets = Eigen::VectorXd::Zero(probe.dof_count());
-    offsets[k] = value;
+    Eigen::VectorXd offsets = balance;
+    offsets[k] += value;
     const auto state = probe.initial_state(offsets);
     auto options = tdsim::run_options(probe);
     options.output_dt = 0.0;
@@ -467,6 +483,48 @@ int run_powercurve(const std::string& file, const std::string& speeds_text, cons
   return 0;
 }
 
+/// `tdsim batch`: the study's cases on this machine, `jobs` at a time, and under mpirun on every
+/// rank (rank 0 hands the cases out and writes the table). Exit code: the number of failed cases.
+int run_batch(const std::string& file, const Common& c, const std::string& output, int jobs,
+              const tdsim::batch::MpiSession& mpi, bool& completed) {
+  if (jobs < 1) throw meshes::InputError(fmt::format("--jobs {}: expected at least 1 case at a time", jobs));
+  auto study = tdsim::batch::load_study(file);
+  // --set key=value for every case, --set model:key=value for the cases of that model.
+  for (const auto& o : c.overrides) {
+    const auto colon = o.find(':');
+    const bool scoped = colon < o.find('=');
+    const std::string model = scoped ? o.substr(0, colon) : "";
+    bool used = false;
+    for (auto& each : study.cases) {
+      if (scoped && each.model_name != model) continue;
+      each.overrides.push_back(scoped ? o.substr(colon + 1) : o);
+      used = true;
+    }
+    if (!used) throw meshes::InputError(fmt::format("--set {}: the study has no model '{}'", o, model));
+  }
+  if (!output.empty()) study.output = std::filesystem::absolute(output);
+  if (mpi.rank() > 0) {
+    tdsim::batch::MpiWorker worker;
+    tdsim::batch::serve_cases(study, jobs, worker);
+    completed = true;
+    return 0;
+  }
+  tdsim::batch::BatchOptions options;
+  options.jobs = jobs;
+  options.quiet = c.quiet;
+  std::optional<tdsim::batch::MpiCoordinator> coordinator;
+  if (mpi.size() > 1) {
+    coordinator.emplace(mpi);
+    options.exchange = &*coordinator;
+    options.workers = fmt::format(" on each of {} MPI ranks", mpi.size());
+  }
+  const auto summary = tdsim::batch::run_batch(study, options);
+  completed = true;
+  fmt::print("{}: {} cases ({} failed, {} unchanged and not run again) in {:.1f} s -> {}\n", study.name, summary.cases,
+             summary.failed, summary.reused, summary.wall_seconds, summary.table.string());
+  return std::min(summary.failed, 100);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -515,12 +573,31 @@ int main(int argc, char** argv) {
   powercurve_cmd->add_option("--speeds", speeds_text, "wind speeds, m/s: start:stop:step or a,b,c (default 4:25:1)");
   powercurve_cmd->add_option("--controller", controller, "baseline (the file's) or oc3 (OC3-Hywind gains)");
   powercurve_cmd->add_flag("--json", common.json, "print a JSON list");
+  auto* batch_cmd = app.add_subcommand("batch", "a study's runs (study YAML), in parallel and on MPI ranks");
+  std::string study_file;
+  int jobs = 1;
+  batch_cmd->add_option("study", study_file, "study YAML file")->required();
+  batch_cmd->add_option("--jobs", jobs, "cases at once on this machine (under mpirun: on each rank); default 1");
+  std::string batch_output;
+  batch_cmd->add_option(
+      "--set", common.overrides,
+      "override a key of every case's model: key=value (YAML value); model:key=value for one model's");
+  batch_cmd->add_option("--output", batch_output, "directory of the cases' files and the table (default: the study's)");
+  batch_cmd->add_flag("--quiet", common.quiet, "no progress lines");
   std::vector<double> periods;
   try {
     app.parse(argc, argv);
     if (*rao_cmd) periods = rao_periods(period_words, common.model);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  if (*batch_cmd) {
+    const tdsim::batch::MpiSession mpi(&argc, &argv);
+    bool completed = false;
+    const int code =
+        meshes::run_guarded("tdsim", [&] { return run_batch(study_file, common, batch_output, jobs, mpi, completed); });
+    if (!completed && mpi.size() > 1) mpi.abort(code);  // the other ranks would wait for this one
+    return code;
   }
   return meshes::run_guarded("tdsim", [&] {
     if (*run_cmd) return run(common);

@@ -14,6 +14,7 @@
 
 #include "meshes/config.hpp"
 #include "meshes/error.hpp"
+#include "tdsim/hydro_database.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/mooring/mooring_file.hpp"
 
@@ -418,7 +419,7 @@ Waves parse_waves(const ConfigNode& node) {
 }
 
 Simulation parse_simulation(const ConfigNode& node) {
-  node.allow_only({"duration", "dt", "integrator", "ramp", "discard"});
+  node.allow_only({"duration", "dt", "integrator", "ramp", "discard", "start"});
   Simulation s;
   s.duration = node.positive("duration");
   s.dt = node.positive("dt");
@@ -431,6 +432,11 @@ Simulation parse_simulation(const ConfigNode& node) {
   s.ramp = non_negative_or(node, "ramp", 0.0);
   s.discard = non_negative_or(node, "discard", 0.0);
   if (s.discard >= s.duration) node.child("discard").fail("discard must be shorter than the duration");
+  if (const auto start = node.string_or("start", "rest"); start == "equilibrium") {
+    s.start_at_equilibrium = true;
+  } else if (start != "rest") {
+    node.child("start").fail(fmt::format("unknown start '{}' (expected rest or equilibrium)", start));
+  }
   return s;
 }
 
@@ -577,6 +583,34 @@ meshes::Substructure ground(const std::filesystem::path& model) {
   return g;
 }
 
+/// The files `m` reads: the model, its substructure, the database's files, the mooring file, the
+/// turbine's files and the wind and wave files.
+std::vector<std::filesystem::path> input_files(const ConfigNode& root, const ModelConfig& m) {
+  std::vector<std::filesystem::path> files{m.file};
+  const auto add = [&](const std::filesystem::path& p) {
+    if (!p.empty() && std::filesystem::is_regular_file(p)) files.push_back(p);
+  };
+  if (root.has("substructure")) add(root.path("substructure"));
+  if (m.base == Base::Floating) {
+    for (const char* extension : {".1", ".3", ".hst", ".yaml"}) {
+      auto file = m.hydro.database;
+      file += extension;
+      add(file);
+    }
+    if (const auto out = wamit_out_beside(m.hydro.database)) add(*out);
+  }
+  if (const auto moor = root.optional_child("mooring"); moor && moor->has("file")) add(moor->path("file"));
+  if (const auto t = root.optional_child("turbine")) {
+    add(t->path("file"));
+    if (t->has("tower")) add(t->path("tower"));
+    add(m.turbine.discon);
+    add(m.turbine.discon_infile);
+  }
+  if (m.wind.type == Wind::Type::TurbSim) add(m.wind.file);
+  add(m.waves.file);
+  return files;
+}
+
 }  // namespace
 
 ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
@@ -666,6 +700,7 @@ ModelConfig load_model_config(const std::filesystem::path& path, const std::vect
   }
   if (m.output.line_shapes && m.mooring.type == Mooring::Type::Linear)
     out.child("line_shapes").fail("a linear mooring has no lines to draw (mooring.type: catenary or lumped has)");
+  m.inputs = input_files(root, m);
   return m;
 }
 

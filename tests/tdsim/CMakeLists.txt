@@ -1,7 +1,8 @@
 foreach(topic hydro_database radiation structure waves system cli multibody analysis nnls morison_drag power_take_off
               linear_terms hydro_components catenary catenary_mooring mooring_file lumped_mooring wind bem
               dynamic_stall dynamic_inflow
-              aerodyn_files baseline_controller discon_controller turbine beam frame_chain turbine_structure)
+              aerodyn_files baseline_controller discon_controller turbine beam frame_chain turbine_structure batch
+              windwec_study)
   project_test(test_tdsim_${topic} test_${topic}.cpp)
   target_link_libraries(test_tdsim_${topic} PRIVATE tdsim fmt::fmt)
   target_include_directories(test_tdsim_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)
@@ -23,3 +24,8 @@ add_dependencies(test_tdsim_turbine discon_baseline)
 target_compile_definitions(test_tdsim_turbine PRIVATE DISCON_BASELINE_LIBRARY="$<TARGET_FILE:discon_baseline>")
 target_compile_definitions(test_tdsim_discon_controller PRIVATE
   DISCON_BASELINE_LIBRARY="$<TARGET_FILE:discon_baseline>" DISCON_NOSYMBOL_LIBRARY="$<TARGET_FILE:discon_nosymbol>")
+
+# The batch runner starts tdsim itself; mpirun as CMake found it (the MPI test skips without it).
+add_dependencies(test_tdsim_batch tdsim_cli)
+target_compile_definitions(test_tdsim_batch PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(test_tdsim_windwec_study meshes_cli shapefn_cli bemgen_cli tdsim_cli)

@@ -298,6 +298,46 @@ TEST(TdsimCli, TwoBodyWamitExampleDecaysAtItsEigenPeriod) {
   EXPECT_NEAR(json_number(decay.out, "period"), eigen_period, 0.02 * eigen_period) << decay.out;
 }
 
+// `simulation.start: equilibrium` (the WindWEC study's decays): a run in still water started at the
+// static balance stays there — two independent routes, Newton on the forces and the time domain —
+// and a decay from it still gives the eig period; an unknown start is one sentence.
+TEST(TdsimCli, StartAtEquilibriumStaysThere) {
+  // A line pull 0.6 MN short of the buoyancy's excess: the balance lies well above the rest position.
+  const std::string model =
+      (test::source_dir() / "examples/wamit-twobody/model.yaml").string() + " --set \"mooring.force={heave: -1.0e6}\"";
+  const auto balance = test::run_tool("tdsim", "static " + model + " --json --quiet");
+  ASSERT_EQ(balance.status, 0) << balance.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(balance.out, m, std::regex("\"heave\": *([-0-9.eE+]+)"))) << balance.out;
+  const double heave = std::stod(m[1]);
+  ASSERT_GT(std::abs(heave), 0.5);
+  const auto run =
+      test::run_tool("tdsim", "run " + model +
+                                  " --json --quiet --set \"waves={type: still}\" --set simulation.start=equilibrium "
+                                  "--set simulation.duration=100 --set simulation.discard=0 --set output.file=" +
+                                  (test::scratch_dir("tdsim-start") / "run.out").string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_TRUE(std::regex_search(
+      run.out, m, std::regex("\"PtfmHeave\": *\\{[^}]*\"mean\": *([-0-9.eE+]+), *\"std\": *([-0-9.eE+]+)")))
+      << run.out;
+  EXPECT_NEAR(std::stod(m[1]), heave, 1e-6);
+  EXPECT_LT(std::stod(m[2]), 1e-6);
+  // The slider's decay: from the balance at its eig period; from rest the platform's heave towards
+  // its balance swamps it (the record's peak is the heave mode's ~30 s).
+  const auto eig = test::run_tool("tdsim", "eig " + model + " --json --quiet");
+  ASSERT_TRUE(std::regex_search(eig.out, m, std::regex("\"period\": *([-0-9.eE+]+)[^}]*\"dominant\": *\"wec_z\"")))
+      << eig.out;
+  const double slider = std::stod(m[1]);
+  const std::string decay = "decay " + model + " --dof wec_z --offset 0.5 --duration 120 --json --quiet --set pto=[]";
+  const auto from_balance = test::run_tool("tdsim", decay + " --set simulation.start=equilibrium");
+  ASSERT_EQ(from_balance.status, 0) << from_balance.err;
+  EXPECT_NEAR(json_number(from_balance.out, "period"), slider, 0.02 * slider) << from_balance.out;
+  EXPECT_GT(json_number(test::run_tool("tdsim", decay).out, "period"), 3.0 * slider);
+  const auto bad = test::run_tool("tdsim", "run " + model + " --set simulation.start=moving");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("unknown start 'moving' (expected rest or equilibrium)"), std::string::npos) << bad.err;
+}
+
 TEST(TdsimCli, PowerCurvePrintsTheSteadyStatesAndRefusesBadInput) {
   // `tdsim powercurve`: the JSON list of the keys, the region 3 rotor speed 12.1 rpm and 5 MW
   // (Jonkman 2009, NREL/TP-500-38060); bad input one sentence, exit 1.

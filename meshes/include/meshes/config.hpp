@@ -59,6 +59,8 @@ class ConfigNode {
   bool boolean_or(const std::string& key, bool fallback) const;
   Eigen::Vector3d vector3(const std::string& key) const { return child(key).as_vector3(); }
   Eigen::Vector3d vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const;
+  /// This node as one line of flow-style YAML (a `--set key=value` value).
+  std::string as_flow_yaml() const;
   /// A path given relative to the directory of this file.
   std::filesystem::path path(const std::string& key) const;
 

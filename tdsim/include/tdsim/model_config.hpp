@@ -115,6 +115,9 @@ struct Simulation {
   double duration = 0.0, dt = 0.0;
   std::string integrator = "rk4";
   double ramp = 0.0, discard = 0.0;
+  /// `start: equilibrium`: run and decay start at the static equilibrium in still water plus the
+  /// initial offsets (or decay's), not at the offsets alone (`start: rest`, the default).
+  bool start_at_equilibrium = false;
 };
 
 struct Output {
@@ -190,6 +193,9 @@ struct ModelConfig {
   Simulation simulation;
   NamedVector initial;  ///< DOF offsets at t = 0 (m, rad)
   Output output;
+  /// Every file the model reads, the model file first (the provenance of a batch run: a case
+  /// reruns when one of them changes).
+  std::vector<std::filesystem::path> inputs;
 };
 
 ModelConfig load_model_config(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
