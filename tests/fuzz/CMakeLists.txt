@@ -12,7 +12,7 @@ endif()
 
 if(FUZZ)
   foreach(name gdf modes wamit_1 wamit_3 wamit_hst bts mooring_file aerodyn_blade aerodyn_airfoil turbine_file
-               model_file)
+               model_file study_file)
     add_executable(fuzz_${name} fuzz_main.cpp)
     target_compile_definitions(fuzz_${name} PRIVATE FUZZ_TARGET="${name}")
     target_link_libraries(fuzz_${name} PRIVATE fuzz_targets project_options)

@@ -10,6 +10,7 @@
 #include "meshes/mesh_io.hpp"
 #include "shapefn/modes_file.hpp"
 #include "tdsim/aero/aerodyn_files.hpp"
+#include "tdsim/batch/study.hpp"
 #include "tdsim/hydro_database.hpp"
 #include "tdsim/model_config.hpp"
 #include "tdsim/mooring/mooring_file.hpp"
@@ -64,6 +65,7 @@ const std::vector<Target>& targets() {
       {"aerodyn_airfoil", ".dat", [](const std::filesystem::path& f) { (void)tdsim::aero::read_aerodyn_airfoil(f); }},
       {"turbine_file", ".yaml", [](const std::filesystem::path& f) { (void)tdsim::read_turbine_file(f); }},
       {"model_file", ".yaml", model_file},
+      {"study_file", ".yaml", [](const std::filesystem::path& f) { (void)tdsim::batch::load_study(f); }},
   };
   return all;
 }
