@@ -12,6 +12,7 @@ add_library(meshes
   src/mesh_io.cpp
   src/primitives.cpp
   src/quadrature.cpp
+  src/resources.cpp
   src/sha256.cpp
   src/substructure.cpp
   src/symmetry.cpp

@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
-all=(gdf modes wamit_1 wamit_3 wamit_hst bts mooring_file aerodyn_blade aerodyn_airfoil turbine_file model_file study_file)
+all=(gdf modes wamit_1 wamit_3 wamit_hst bts mooring_file aerodyn_blade aerodyn_airfoil turbine_file model_file study_file
+  tags sidecar elevation substructure bemgen_case stl obj)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all[@]}")
 SETUP_TARGETS=none bash scripts/setup.sh >/dev/null  # the packages

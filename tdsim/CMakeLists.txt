@@ -2,8 +2,8 @@
 # structure, force models, integrators, analyses) and its CLI.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydro_database.cpp src/integrators.cpp
-                  src/model_config.cpp src/multibody.cpp src/simulation.cpp src/structure/structure.cpp src/structure/beam.cpp src/structure/frame_chain.cpp src/structure/turbine_structure.cpp src/system.cpp
+add_library(tdsim src/analysis.cpp src/checkpoint.cpp src/component.cpp src/components.cpp src/hydro_database.cpp src/integrators.cpp
+                  src/model_config.cpp src/multibody.cpp src/provenance.cpp src/simulation.cpp src/structure/structure.cpp src/structure/beam.cpp src/structure/frame_chain.cpp src/structure/turbine_structure.cpp src/system.cpp
                   src/waves/waves.cpp src/hydro/morison_drag.cpp src/hydro/wave_excitation.cpp
                   src/hydro/radiation/convolution.cpp src/hydro/radiation/memory.cpp src/hydro/radiation/nnls.cpp
                   src/hydro/radiation/passivity.cpp src/hydro/radiation/retardation.cpp
@@ -15,7 +15,7 @@ add_library(tdsim src/analysis.cpp src/component.cpp src/components.cpp src/hydr
                   src/aero/dynamic_inflow.cpp src/control/baseline_controller.cpp src/control/discon_controller.cpp
                   src/turbine/turbine.cpp src/turbine/turbine_definition.cpp src/batch/study.cpp src/batch/batch.cpp)
 target_include_directories(tdsim PUBLIC include)
-set_source_files_properties(src/batch/batch.cpp PROPERTIES COMPILE_DEFINITIONS TDSIM_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(src/provenance.cpp PROPERTIES COMPILE_DEFINITIONS TDSIM_VERSION="${PROJECT_VERSION}")
 # From bemgen only its file format (wamit_format): the solver and its OpenMP stay out.
 target_link_libraries(tdsim PUBLIC shapefn wamit_format PRIVATE project_options PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
 # The lumped-mass lines' loops over segments and nodes vectorize only when sqrt need not set errno

@@ -22,6 +22,7 @@
 #include "meshes/cli.hpp"
 #include "meshes/error.hpp"
 #include "meshes/json.hpp"
+#include "meshes/resources.hpp"
 #include "mpi_job.hpp"
 
 namespace {
@@ -118,11 +119,11 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
   const BemBody full = make_body(whole, c.modes);  // hydrostatics integrate over every panel
   const Solver solver(make_body(c.mesh, c.modes, c.interior_lid), c.substructure.water);
   const double memory = solver.memory_bytes();
-  const double available = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  const double available = meshes::available_memory_bytes();
   if (memory > 0.8 * available) {
     throw meshes::InputError(
         fmt::format("{}: {} panels need {:.1f} GB per frequency, more than 80 % of the {:.1f} GB "
-                    "of this machine; use a coarser mesh",
+                    "available on this machine; use a coarser mesh",
                     input, whole.panel_count(), memory / 1e9, available / 1e9));
   }
   std::vector<Problem> problems;

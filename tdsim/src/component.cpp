@@ -1,6 +1,21 @@
 #include "tdsim/component.hpp"
 
+#include <fmt/format.h>
+
+#include "meshes/error.hpp"
+
 namespace tdsim {
+
+void Component::save_discrete(const std::any& discrete, CheckpointWriter& out) const {
+  (void)out;
+  if (discrete.has_value())
+    throw meshes::InputError(fmt::format("the {} cannot be checkpointed: its discrete state has no writer", name()));
+}
+
+void Component::load_discrete(CheckpointReader& in, std::any& discrete) const {
+  (void)in;
+  (void)discrete;
+}
 
 PlatformMotion PlatformMotion::at(const Structure& structure, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   PlatformMotion m;

@@ -57,6 +57,8 @@ class AdamsBashforthMoulton4 final : public Integrator {
   // PECE amplifies an undamped oscillation slightly at every ω·dt (1.6e-7 per step at 0.1, 1e-4 at
   // 0.3, 0.12 at 1.0): 0.3 keeps that below 1e-4 per step; damping in the model absorbs it.
   double stability_limit() const override { return 0.3; }
+  void save(CheckpointWriter& out) const override { out(history_); }
+  void load(CheckpointReader& in) override { in(history_); }
 
  private:
   std::deque<Eigen::VectorXd> history_;
@@ -96,6 +98,14 @@ class Trapezoidal final : public Integrator {
     y = next;
   }
   double stability_limit() const override { return std::numeric_limits<double>::infinity(); }
+  /// The kept iteration matrix, factorised again on load (the same factors: LU is deterministic).
+  void save(CheckpointWriter& out) const override { out(bool(solver_), iteration_matrix_, jacobian_dt_); }
+  void load(CheckpointReader& in) override {
+    bool kept = false;
+    in(kept, iteration_matrix_, jacobian_dt_);
+    solver_.reset();
+    if (kept) solver_ = std::make_unique<Eigen::PartialPivLU<Eigen::MatrixXd>>(iteration_matrix_);
+  }
 
  private:
   void refresh(Ode& ode, double t, const Eigen::VectorXd& y, double dt) {
@@ -110,9 +120,11 @@ class Trapezoidal final : public Integrator {
       ode.rates(t, yh, fh);
       j.col(i) = (fh - f) / h;
     }
-    solver_ = std::make_unique<Eigen::PartialPivLU<Eigen::MatrixXd>>(Eigen::MatrixXd::Identity(m, m) - 0.5 * dt * j);
+    iteration_matrix_ = Eigen::MatrixXd::Identity(m, m) - 0.5 * dt * j;
+    solver_ = std::make_unique<Eigen::PartialPivLU<Eigen::MatrixXd>>(iteration_matrix_);
     jacobian_dt_ = dt;
   }
+  Eigen::MatrixXd iteration_matrix_;  ///< I − dt/2 ∂f/∂y, kept with its factors
   std::unique_ptr<Eigen::PartialPivLU<Eigen::MatrixXd>> solver_;
   double jacobian_dt_ = 0.0;
 };

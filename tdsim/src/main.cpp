@@ -23,6 +23,7 @@
 #include "tdsim/batch/study.hpp"
 #include "tdsim/model_config.hpp"
 #include "tdsim/mooring/catenary_mooring.hpp"
+#include "tdsim/provenance.hpp"
 #include "tdsim/simulation.hpp"
 #include "tdsim/system.hpp"
 #include "tdsim/turbine/turbine_definition.hpp"
@@ -105,13 +106,30 @@ Eigen::VectorXd start_offsets(const tdsim::System& system) {
   return tdsim::static_equilibrium(tdsim::System(still_water(system.config()))).offsets;
 }
 
-int run(const Common& c) {
+/// A run's checkpoints: every `every` s of simulated time (0: none), and whether to resume from one.
+struct Checkpoints {
+  double every = 0.0;
+  bool resume = false;
+};
+
+int run(const Common& c, const Checkpoints& checkpoints) {
   const auto config = tdsim::load_model_config(c.model, c.overrides);
+  if (checkpoints.every < 0.0 || !std::isfinite(checkpoints.every))
+    throw meshes::InputError(fmt::format(
+        "--checkpoint-every: {} s is not a time (expected a positive number of seconds)", checkpoints.every));
   const tdsim::System system(config);
   print_notes(system, c.quiet);
   auto options = tdsim::run_options(system);
   if (!c.quiet) options.progress = progress_printer();
-  const auto start = system.initial_state(start_offsets(system) + system.initial_state().q);
+  options.checkpoint_every = checkpoints.every;
+  options.resume = checkpoints.resume;
+  options.checkpoint = config.output.file;
+  options.checkpoint += ".checkpoint";
+  if (options.checkpoint_every > 0.0 || options.resume)
+    options.fingerprint = tdsim::inputs_sha256(config, c.overrides, "run");
+  tdsim::check_disk_space(system, options, config.output.file);
+  const auto start =
+      options.resume ? tdsim::State{} : system.initial_state(start_offsets(system) + system.initial_state().q);
   const auto result = tdsim::simulate(system, start, options);
   meshes::AtomicOutputs outputs;
   outputs.write(config.output.file, [&](std::ostream& o) { tdsim::write_out(o, system, result); });
@@ -119,6 +137,8 @@ int run(const Common& c) {
                 [&](std::ostream& o) { tdsim::write_statistics(o, system, result, options.discard); });
   if (!result.shapes.empty()) write_line_shapes(outputs, config.output.file, result);
   outputs.commit();
+  std::error_code ignored;  // the run is complete: its checkpoint has served
+  std::filesystem::remove(options.checkpoint, ignored);
   const double speed = result.steps / result.wall_seconds;
   const double wave_memory_mb = static_cast<double>(system.waves().sampled_bytes()) / (1024.0 * 1024.0);
   if (c.json) {
@@ -539,6 +559,10 @@ int main(int argc, char** argv) {
   };
   auto* run_cmd = app.add_subcommand("run", "time series and statistics");
   add_common(run_cmd);
+  Checkpoints checkpoints;
+  run_cmd->add_option("--checkpoint-every", checkpoints.every,
+                      "s of simulated time between checkpoints (<output>.checkpoint; removed when the run ends)");
+  run_cmd->add_flag("--resume", checkpoints.resume, "continue from the checkpoint an interrupted run left");
   auto* static_cmd = app.add_subcommand("static", "static equilibrium offsets of every DOF");
   add_common(static_cmd);
   bool no_solve = false;
@@ -600,7 +624,7 @@ int main(int argc, char** argv) {
     return code;
   }
   return meshes::run_guarded("tdsim", [&] {
-    if (*run_cmd) return run(common);
+    if (*run_cmd) return run(common, checkpoints);
     if (*static_cmd) return run_static(common, !no_solve, wind);
     if (*decay_cmd) return run_decay(common, dof, offset, duration, all);
     if (*eig_cmd) return run_eig(common, wind);

@@ -8,8 +8,10 @@
 #include <ctime>
 #include <numbers>
 #include <ostream>
+#include <tuple>
 
 #include "meshes/error.hpp"
+#include "meshes/resources.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/structure/turbine_structure.hpp"
 
@@ -179,6 +181,73 @@ void Stepper::advance(State& s, double dt) {
   system_.update(s);
 }
 
+namespace {
+
+/// The rows a run with `o` keeps: every output time from 0 to the duration.
+double output_rows(const RunOptions& o) {
+  const double steps = std::round(o.duration / o.dt);
+  const double every = o.output_dt > 0.0 ? std::max(1.0, std::round(o.output_dt / o.dt)) : 1.0;
+  return std::floor(steps / every) + 1.0;
+}
+
+/// An InputError when the rows of a run with `o` (and its DOFs, when kept) would not fit in the
+/// memory available.
+void check_memory(const System& system, const RunOptions& o, std::size_t channels) {
+  const double rows = output_rows(o);
+  const double per_row = 8.0 * double(channels + (o.keep_dofs ? std::size_t(system.dof_count()) : 0)) + 64.0;
+  const double needed = rows * per_row, available = meshes::available_memory_bytes();
+  if (needed > 0.8 * available)
+    throw meshes::InputError(fmt::format(
+        "{}: the run would keep {:.3g} GB of outputs in memory ({:.0f} rows of {} channels), more than 80 % of the "
+        "{:.3g} GB available; use a larger output.dt or a shorter simulation.duration",
+        o.where, needed / 1e9, rows, channels, available / 1e9));
+}
+
+constexpr const char* checkpoint_magic = "tdsim checkpoint 1";
+
+/// The run so far, from which a resumed run continues at step `next_step`.
+void write_run_checkpoint(const RunOptions& o, const System& system, Stepper& stepper, const RunResult& r,
+                          const State& s, long next_step, double elapsed) {
+  CheckpointWriter out;
+  out(std::string(checkpoint_magic), o.fingerprint, o.dt, o.duration, next_step, elapsed, r.channels.size(), r.rows,
+      r.dofs, r.shapes);
+  system.save_state(s, out);
+  stepper.integrator().save(out);
+  write_checkpoint_file(o.checkpoint, out.bytes());
+}
+
+/// What write_run_checkpoint wrote into r, s and the stepper; the step to continue at, and the wall
+/// seconds the run had taken.
+std::pair<long, double> read_run_checkpoint(const RunOptions& o, const System& system, Stepper& stepper, RunResult& r,
+                                            State& s) {
+  if (!std::filesystem::is_regular_file(o.checkpoint))
+    throw meshes::InputError(
+        fmt::format("--resume: there is no checkpoint '{}' (a run with --checkpoint-every "
+                    "writes it)",
+                    o.checkpoint.string()));
+  auto in = read_checkpoint_file(o.checkpoint);
+  std::string magic, fingerprint;
+  in(magic);
+  if (magic != checkpoint_magic) in.corrupt();
+  in(fingerprint);
+  if (fingerprint != o.fingerprint)
+    throw meshes::InputError(fmt::format(
+        "checkpoint '{}' was written for other inputs (the model, a file it reads, an override or the tdsim "
+        "executable changed since); run without --resume to start again",
+        o.checkpoint.string()));
+  double dt = 0.0, duration = 0.0, elapsed = 0.0;
+  long next_step = 0;
+  std::size_t channels = 0;
+  in(dt, duration, next_step, elapsed, channels, r.rows, r.dofs, r.shapes);
+  if (dt != o.dt || duration != o.duration || channels != r.channels.size() || next_step < 0) in.corrupt();
+  s = system.load_state(in);
+  stepper.integrator().load(in);
+  if (!in.at_end()) in.corrupt();
+  return {next_step, elapsed};
+}
+
+}  // namespace
+
 RunOptions run_options(const System& system) {
   const auto& sim = system.config().simulation;
   RunOptions o;
@@ -212,12 +281,25 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
   }
   RunResult r;
   r.channels = output_channels(system);
+  check_memory(system, o, r.channels.size());
   const auto start = std::chrono::steady_clock::now();
   int reported = -1;
   Eigen::VectorXd acceleration, rates, outputs;
   RatesWorkspace workspace;
   Stepper stepper(system, std::move(integrator));
-  for (long step = 0;; ++step) {
+  const long checkpoint_steps = o.checkpoint_every > 0.0 ? std::max(1L, std::lround(o.checkpoint_every / o.dt)) : 0L;
+  long first = 0;
+  double elapsed_before = 0.0;  // wall seconds of the run before it was resumed
+  if (o.resume) {
+    std::tie(first, elapsed_before) = read_run_checkpoint(o, system, stepper, r, s);
+  } else if (checkpoint_steps > 0) {
+    CheckpointWriter probe;  // a state that cannot be written is refused now, not at the first checkpoint
+    system.save_state(s, probe);
+  }
+  const auto elapsed = [&] {
+    return elapsed_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  for (long step = first;; ++step) {
     if (step % every == 0) {
       system.rates(s, s.discrete, acceleration, rates, workspace);
       system.component_outputs(s, outputs, &acceleration);
@@ -245,16 +327,18 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
                       "stiffness and damping (tdsim eig flags unstable modes)",
                       s.t, why));
     }
+    if (checkpoint_steps > 0 && (step + 1) % checkpoint_steps == 0 && step + 1 < steps)
+      write_run_checkpoint(o, system, stepper, r, s, step + 1, elapsed());
     if (o.progress) {
       const int percent = static_cast<int>(100 * (step + 1) / steps);
       if (percent != reported) {
         reported = percent;
-        o.progress(percent, s.t, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        o.progress(percent, s.t, elapsed());
       }
     }
   }
   r.steps = steps;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_seconds = elapsed();
   r.statistics.assign(r.channels.size(), Statistics{});
   for (std::size_t c = 0; c < r.channels.size(); ++c) {
     // Two passes: the mean, then the spread about it (no cancellation for a large mean).
@@ -276,6 +360,18 @@ RunResult simulate(const System& system, State s, const RunOptions& o) {
   }
   r.final_state = s;
   return r;
+}
+
+void check_disk_space(const System& system, const RunOptions& o, const std::filesystem::path& out) {
+  const double rows = output_rows(o), channels = double(output_channels(system).size());
+  const double needed = rows * channels * (14.0 + (o.checkpoint_every > 0.0 ? 16.0 : 0.0));
+  const double free = meshes::free_disk_bytes(out);
+  if (needed > free)
+    throw meshes::InputError(fmt::format(
+        "{}: the run would write {:.3g} GB ({:.0f} rows of {:.0f} channels{}), more than the {:.3g} GB free on its "
+        "disk; use a larger output.dt, a shorter simulation.duration or another output.file",
+        out.string(), needed / 1e9, rows, channels, o.checkpoint_every > 0.0 ? ", and two checkpoints" : "",
+        free / 1e9));
 }
 
 void write_out(std::ostream& out, const System& system, const RunResult& r) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
@@ -340,6 +341,20 @@ void System::prescribed_inputs(const std::vector<std::any>& discrete, Eigen::Vec
   u.setZero(structure_.prescribed_count());
   if (u.size() == 0) return;
   for (std::size_t k = 0; k < components_.size(); ++k) components_[k]->prescribed_inputs(discrete[k], u);
+}
+
+void System::save_state(const State& s, CheckpointWriter& out) const {
+  out(s.t, s.q, s.v, s.x, s.updates);
+  for (std::size_t k = 0; k < components_.size(); ++k) components_[k]->save_discrete(s.discrete[k], out);
+}
+
+State System::load_state(CheckpointReader& in) const {
+  State s = initial_state();
+  const auto shape = std::make_tuple(s.q.size(), s.x.size(), s.updates.size());
+  in(s.t, s.q, s.v, s.x, s.updates);
+  if (std::make_tuple(s.q.size(), s.x.size(), s.updates.size()) != shape || s.v.size() != s.q.size()) in.corrupt();
+  for (std::size_t k = 0; k < components_.size(); ++k) components_[k]->load_discrete(in, s.discrete[k]);
+  return s;
 }
 
 void System::update(State& s) const {

@@ -51,6 +51,26 @@ TEST_F(BemgenCli, WritesTheDatabase) {
   EXPECT_EQ(std::count(std::istreambuf_iterator<char>(three), {}, '\n'), 2 * 2 * 6);
 }
 
+TEST_F(BemgenCli, MatricesBeyondTheAvailableMemoryAreRefusedWithTheNumbers) {
+  // 15,000 panels of a 1 m sphere (a quarter of them solved) need ~2.6 GB a frequency; under a 1 GB
+  // address-space limit (ulimit -v, which bemgen counts as the memory it may have) the case is refused
+  // before any solve, saying how much it needs and how much there is, and writes nothing.
+  std::ofstream(dir_ / "fine.yaml") << "name: ball\nwater: {depth: inf}\ncomponents:\n  - name: ball\n"
+                                       "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.02\n";
+  ASSERT_EQ(run("meshes", fmt::format("build {} -o {}", at("fine.yaml"), at("fine.gdf"))).status, 0);
+  std::filesystem::create_directories(dir_ / "out");
+  const std::string command =
+      fmt::format("ulimit -v 1000000; {}/bemgen {} --set mesh=fine.gdf --set substructure=fine.yaml >{} 2>{}", BIN_DIR,
+                  write_case(""), at("stdout"), at("stderr"));
+  const int status = std::system(("bash -c '" + command + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::ifstream in(dir_ / "stderr");
+  const std::string err((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(err.find("GB per frequency, more than 80 % of the"), std::string::npos) << err;
+  EXPECT_NE(err.find("GB available on this machine"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out/ball.1"));
+}
+
 TEST_F(BemgenCli, AcceptsTheInteriorLid) {
   std::filesystem::create_directories(dir_ / "out");
   const auto r = run("bemgen", write_case("irregular_frequencies: lid\n"));

@@ -4,6 +4,7 @@
 // A/(ρ 2πa³/3) and B/(ρ 2πa³ω/3) at Ka = ω²a/g. Plus physics checks that need no table.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <Eigen/Eigenvalues>
 #include <numbers>
@@ -113,6 +114,27 @@ TEST_F(Hemisphere, LongWavesExciteTheHydrostaticForce) {
   const double hydrostatic = substructure_->water.density * substructure_->water.gravity * kPi;
   EXPECT_NEAR(std::abs(r.excitation(2, 0)), hydrostatic, 0.02 * hydrostatic);
   EXPECT_NEAR(std::abs(r.excitation(1, 0)), 0.0, 1e-6 * hydrostatic);  // no sway in a head sea
+}
+
+TEST_F(Hemisphere, OneAndTwoThreadsAgreeTo1e12) {
+  // Determinism (issue #16): the threads share out the influence matrices' panels and the LU's
+  // blocks, so the sums' order is fixed but for the LU's; one and two threads agree to 1e-12 of
+  // each matrix's largest entry, with the lid, in two headings.
+  const bemgen::Solver lid(bemgen::make_body(meshes::build_mesh(*substructure_).whole,
+                                             bemgen::rigid_modes(substructure_->reference_point), true),
+                           substructure_->water);
+  bemgen::Problem p;
+  p.omega = std::sqrt(0.7 * substructure_->water.gravity);
+  p.headings_rad = {0.0, 0.6};
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto one = lid.solve(p);
+  omp_set_num_threads(2);
+  const auto two = lid.solve(p);
+  omp_set_num_threads(threads);
+  EXPECT_LE((two.added_mass - one.added_mass).cwiseAbs().maxCoeff(), 1e-12 * one.added_mass.cwiseAbs().maxCoeff());
+  EXPECT_LE((two.damping - one.damping).cwiseAbs().maxCoeff(), 1e-12 * one.damping.cwiseAbs().maxCoeff());
+  EXPECT_LE((two.excitation - one.excitation).cwiseAbs().maxCoeff(), 1e-12 * one.excitation.cwiseAbs().maxCoeff());
 }
 
 TEST_F(Hemisphere, LimitsBracketTheFrequencyRange) {

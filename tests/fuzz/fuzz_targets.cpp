@@ -6,8 +6,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "bemgen/case.hpp"
+#include "bemgen/format/sidecar.hpp"
+#include "meshes/cad.hpp"
 #include "meshes/error.hpp"
 #include "meshes/mesh_io.hpp"
+#include "meshes/substructure.hpp"
 #include "shapefn/modes_file.hpp"
 #include "tdsim/aero/aerodyn_files.hpp"
 #include "tdsim/batch/study.hpp"
@@ -15,6 +19,7 @@
 #include "tdsim/model_config.hpp"
 #include "tdsim/mooring/mooring_file.hpp"
 #include "tdsim/turbine/turbine_definition.hpp"
+#include "tdsim/waves.hpp"
 #include "tdsim/wind/bts_file.hpp"
 
 namespace fuzz {
@@ -50,6 +55,30 @@ void model_file(const std::filesystem::path& file) {
   (void)tdsim::load_model_config(file);
 }
 
+/// The files a reader needs beside the fuzzed one, copied from the project: (source, name).
+void beside(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& files) {
+  for (const auto& [from, name] : files)
+    std::filesystem::copy_file(source / from, file.parent_path() / name,
+                               std::filesystem::copy_options::overwrite_existing);
+}
+
+/// The .tags of the corpus's .gdf (the mesh it tags, the same name beside it).
+void tags_file(const std::filesystem::path& file) {
+  auto mesh = file;
+  mesh.replace_extension(".gdf");
+  std::filesystem::copy_file(source / "tests/fuzz/corpus/gdf/seed.gdf", mesh,
+                             std::filesystem::copy_options::overwrite_existing);
+  (void)meshes::read_gdf(mesh);
+}
+
+/// A bemgen case beside the cylinder's substructure and a coarse mesh of it (tests/fuzz/database).
+void bemgen_case(const std::filesystem::path& file) {
+  beside(file, {{"examples/cylinder/substructure.yaml", "substructure.yaml"},
+                {"tests/fuzz/database/cylinder.gdf", "mesh.gdf"},
+                {"tests/fuzz/database/cylinder.tags", "mesh.tags"}});
+  (void)bemgen::load_case(file);
+}
+
 }  // namespace
 
 const std::vector<Target>& targets() {
@@ -66,6 +95,13 @@ const std::vector<Target>& targets() {
       {"turbine_file", ".yaml", [](const std::filesystem::path& f) { (void)tdsim::read_turbine_file(f); }},
       {"model_file", ".yaml", model_file},
       {"study_file", ".yaml", [](const std::filesystem::path& f) { (void)tdsim::batch::load_study(f); }},
+      {"tags", ".tags", tags_file},
+      {"sidecar", ".yaml", [](const std::filesystem::path& f) { (void)bemgen::format::read_sidecar(f); }},
+      {"elevation", ".txt", [](const std::filesystem::path& f) { (void)tdsim::read_elevation(f); }},
+      {"substructure", ".yaml", [](const std::filesystem::path& f) { (void)meshes::load_substructure(f); }},
+      {"bemgen_case", ".yaml", bemgen_case},
+      {"stl", ".stl", [](const std::filesystem::path& f) { (void)meshes::import_triangles(f); }},
+      {"obj", ".obj", [](const std::filesystem::path& f) { (void)meshes::import_triangles(f); }},
   };
   return all;
 }

@@ -2,7 +2,7 @@ foreach(topic hydro_database radiation structure waves system cli multibody anal
               linear_terms hydro_components catenary catenary_mooring mooring_file lumped_mooring wind bem
               dynamic_stall dynamic_inflow
               aerodyn_files baseline_controller discon_controller turbine beam frame_chain turbine_structure batch
-              windwec_study)
+              windwec_study checkpoint)
   project_test(test_tdsim_${topic} test_${topic}.cpp)
   target_link_libraries(test_tdsim_${topic} PRIVATE tdsim fmt::fmt)
   target_include_directories(test_tdsim_${topic} PRIVATE ${CMAKE_SOURCE_DIR}/tests/meshes)
@@ -29,3 +29,7 @@ target_compile_definitions(test_tdsim_discon_controller PRIVATE
 add_dependencies(test_tdsim_batch tdsim_cli)
 target_compile_definitions(test_tdsim_batch PRIVATE MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(test_tdsim_windwec_study meshes_cli shapefn_cli bemgen_cli tdsim_cli)
+
+# The resume test interrupts the CLI too; the DISCON library is the one controller that refuses.
+add_dependencies(test_tdsim_checkpoint tdsim_cli discon_baseline)
+target_compile_definitions(test_tdsim_checkpoint PRIVATE DISCON_BASELINE_LIBRARY="$<TARGET_FILE:discon_baseline>")

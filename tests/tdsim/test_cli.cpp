@@ -7,6 +7,10 @@
 #include <regex>
 
 #include "../meshes/helpers.hpp"
+#include "meshes/error.hpp"
+#include "tdsim/model_config.hpp"
+#include "tdsim/simulation.hpp"
+#include "tdsim/system.hpp"
 
 namespace {
 
@@ -44,6 +48,35 @@ TEST(TdsimCli, RunWritesTheOutFileAndStatistics) {
   EXPECT_TRUE(std::filesystem::exists(dir / "oc3.summary.yaml"));
   EXPECT_GT(json_number(r.out, "steps_per_second"), 0.0);
   EXPECT_GT(json_number(r.out, "wave_memory_mb"), 0.0);  // the regular wave's sampled responses
+}
+
+TEST(TdsimCli, OutputsBeyondTheFreeDiskOrMemoryAreRefusedWithTheNumbers) {
+  // 10^9 s written every 0.05 s: 2e10 rows of 8 channels, 2.2 TB of text. The CLI refuses it before
+  // the first step with what it would write and what the disk has free, and writes nothing; simulate
+  // (every analysis's) refuses the rows it would keep in memory.
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-resources");
+  const auto r = test::run_tool(
+      "tdsim", "run " + oc3_arguments(dir, "--set 'waves={type: still}' --set simulation.duration=1e9 --quiet"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("oc3.out: the run would write 2.24e+03 GB (20000000001 rows of 8 channels), more than the"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("GB free on its disk"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "oc3.out"));
+  const tdsim::System system(tdsim::load_model_config(
+      test::source_dir() / "examples/oc3/regular.yaml",
+      {"hydro.database=" + (test::shared_data() / "oc3/Spar").string(), "waves={type: still}"}));
+  auto options = tdsim::run_options(system);
+  options.duration = 1e9;
+  try {
+    tdsim::simulate(system, system.initial_state(), options);
+    ADD_FAILURE() << "no error";
+  } catch (const meshes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("GB of outputs in memory (20000000001 rows of 8 channels), more than 80 %"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Two independent routes to the heave natural period: the eigen-analysis with A(ω_n), and the

@@ -3,9 +3,9 @@
 // drag now; mooring lines, wind, rotor aerodynamics and controllers next. A component is immutable
 // once built (the model); what it changes lives in the State (its continuous states, integrated with
 // the DOFs, and its discrete state, updated after accepted steps at its sample period and held in
-// between). It sees a Context — time, DOFs, the platform's motion (computed once per evaluation when
-// a component asks), the structure — and puts its loads into Loads: generalized forces, or forces and moments on bodies
-// that the structure's Jacobians map to them. SI units: N, N m, m, rad, s.
+// between; both go into a checkpoint). It sees a Context — time, DOFs, the platform's motion (computed once per
+// evaluation when a component asks), the structure — and puts its loads into Loads: generalized forces, or forces and
+// moments on bodies that the structure's Jacobians map to them. SI units: N, N m, m, rad, s.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tdsim/checkpoint.hpp"
 #include "tdsim/structure.hpp"
 
 namespace tdsim {
@@ -122,6 +123,12 @@ class Component {
   /// rates of `x`. `scratch` is the caller's, kept across calls, for the component to resize and use.
   virtual void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                          Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const = 0;
+
+  /// Its discrete state into a checkpoint (tdsim/README.md, *Checkpoints*), and back into `discrete`
+  /// (the initial one of the same model). Components with a discrete state override both; the
+  /// default refuses one, so a state nobody writes can never be lost silently.
+  virtual void save_discrete(const std::any& discrete, CheckpointWriter& out) const;
+  virtual void load_discrete(CheckpointReader& in, std::any& discrete) const;
 
   /// Writes the structure's prescribed inputs it holds in `discrete` (Superstructure::prescribed: the
   /// turbine's blade pitch, rad) into `u`; none by default.

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tdsim/checkpoint.hpp"
+
 namespace tdsim {
 
 /// dy/dt = f(t, y): what an integrator advances — the whole system (SystemOde, simulation.hpp), or a
@@ -27,6 +29,10 @@ class Integrator {
   virtual void step(Ode& ode, double t, Eigen::VectorXd& y, double dt) = 0;
   /// The largest ω·dt this method keeps stable for an undamped oscillator (∞: A-stable).
   virtual double stability_limit() const = 0;
+  /// What it carries from step to step (a multistep history, a kept Jacobian) into a checkpoint, and
+  /// back; nothing for a one-step method.
+  virtual void save(CheckpointWriter& out) const { (void)out; }
+  virtual void load(CheckpointReader& in) { (void)in; }
 };
 
 /// The integrator called `name`; an unknown name is an InputError naming `where` and the choices.

@@ -40,6 +40,7 @@ class Stepper {
  public:
   Stepper(const System& system, std::unique_ptr<Integrator> integrator);
   void advance(State& s, double dt);
+  Integrator& integrator() { return *integrator_; }
 
  private:
   const System& system_;
@@ -92,11 +93,27 @@ struct RunOptions {
   double shapes_dt = -1.0;  ///< s between RunResult::shapes (0: every output time; < 0: none)
   /// Called when the completed percentage changes: (percent, t, elapsed wall seconds).
   std::function<void(int, double, double)> progress;
+  /// Checkpoints (tdsim/README.md, *Checkpoints*): every `checkpoint_every` s of simulated time (0:
+  /// never) the run so far — the State, the integrator's history, the rows kept — is written to
+  /// `checkpoint`, tagged with `fingerprint` (what the run's inputs hash to).
+  double checkpoint_every = 0.0;
+  std::filesystem::path checkpoint;
+  std::string fingerprint;
+  /// Continue from `checkpoint` (the state given to simulate is then not used): the result is the
+  /// uninterrupted run's, bit for bit. An InputError when it was written for other inputs.
+  bool resume = false;
 };
 RunOptions run_options(const System& system);
 
 /// Integrates from `initial`; a time step the integrator cannot hold is an InputError with a suggestion.
+/// With checkpoints, a component or controller whose state cannot be written is an InputError before
+/// the first step.
 RunResult simulate(const System& system, State initial, const RunOptions& options);
+
+/// An InputError when the files of a run with `options` would not fit on the disk that holds `out`:
+/// its .out (OpenFAST's text, 14 bytes a value) and, with checkpoints, two checkpoints (8 bytes a
+/// value). simulate itself refuses rows that would not fit in the memory available.
+void check_disk_space(const System& system, const RunOptions& options, const std::filesystem::path& out);
 
 /// OpenFAST-style text output: header lines, channel names, units in parentheses, tab-separated rows.
 void write_out(std::ostream& out, const System& system, const RunResult& result);

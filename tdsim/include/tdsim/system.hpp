@@ -77,6 +77,11 @@ class System {
   void prescribed_inputs(const std::vector<std::any>& discrete, Eigen::VectorXd& u) const;
   /// The discrete updates due at s.t, after an accepted step (the simulation loop calls it).
   void update(State& s) const;
+  /// The whole of `s` into a checkpoint: time, DOFs, rates, continuous and discrete states, update
+  /// counts. An InputError names a component whose discrete state cannot be written.
+  void save_state(const State& s, CheckpointWriter& out) const;
+  /// The State a checkpoint holds (read after what save_state wrote), built on this model's initial state.
+  State load_state(CheckpointReader& in) const;
   /// The channels the components declare, in component order, and their values at s.
   const std::vector<ChannelInfo>& component_channels() const { return channels_; }
   /// With q̈ (`acceleration`, m/s², rad/s²) the components' load channels have their values, else NaN.

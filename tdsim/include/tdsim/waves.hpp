@@ -15,7 +15,9 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <filesystem>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "tdsim/model_config.hpp"
@@ -31,6 +33,10 @@ struct WaveSpectrumPoint {
 /// JONSWAP (γ ≥ 1; γ = 1 is Pierson-Moskowitz) in the IEC 61400-3 form, normalised numerically so
 /// that its integral over [ω_min, ω_max] is Hs²/16.
 double jonswap_density(double omega, double hs, double tp, double gamma);
+
+/// A wave elevation record (`waves: {type: elevation, file: …}`): two columns, t (s) and η (m), '#'
+/// comments, strictly increasing times, at least two samples; an InputError naming the line.
+std::vector<std::pair<double, double>> read_elevation(const std::filesystem::path& path);
 
 /// The smallest length ≥ n of the form 2^a 3^b 5^c (fast for FFTW): the sea's and the wind's records.
 long fft_size(long n);

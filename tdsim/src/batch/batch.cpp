@@ -24,6 +24,7 @@
 #include "meshes/error.hpp"
 #include "meshes/sha256.hpp"
 #include "tdsim/model_config.hpp"
+#include "tdsim/provenance.hpp"
 
 extern char** environ;
 
@@ -33,13 +34,6 @@ namespace {
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-std::filesystem::path executable() { return std::filesystem::read_symlink("/proc/self/exe"); }
-
-const std::string& executable_sha256() {
-  static const std::string sha = meshes::sha256_file(executable());
-  return sha;
 }
 
 std::string read_text(const std::filesystem::path& p) {
@@ -108,7 +102,7 @@ std::vector<std::filesystem::path> outputs_of(const Study& study, const Case& c)
 }
 
 std::vector<std::string> command_of(const Study& study, const Case& c) {
-  std::vector<std::string> args{executable().string(), analysis_name(c.analysis), c.model.string()};
+  std::vector<std::string> args{executable_path().string(), analysis_name(c.analysis), c.model.string()};
   for (const auto& o : c.overrides) args.insert(args.end(), {"--set", o});
   args.insert(args.end(), {"--set", "output.file=" + std::filesystem::absolute(case_file(study, c, ".out")).string(),
                            "--quiet", "--json"});
@@ -160,20 +154,15 @@ Prepared prepare(const Case& c) {
         "wave_seed", config.waves.type == Waves::Type::Jonswap || config.waves.type == Waves::Type::PiersonMoskowitz
                          ? fmt::format("{}", config.waves.seed)
                          : std::string());
-    meshes::Sha256 hash;
-    hash.update(fmt::format("tdsim {} {}\n{} {}\n", TDSIM_VERSION, executable_sha256(), analysis_name(c.analysis),
-                            fmt::join(c.arguments, " ")));
-    for (const auto& o : c.overrides) hash.update(o + "\n");
-    for (const auto& file : config.inputs)
-      hash.update(fmt::format("{} {}\n", file.string(), meshes::sha256_file(file)));
-    p.inputs_sha256 = hash.hex();
+    p.inputs_sha256 = tdsim::inputs_sha256(
+        config, c.overrides, fmt::format("{} {}", analysis_name(c.analysis), fmt::join(c.arguments, " ")));
   } catch (const meshes::Error& e) {
     p.error = e.what();
     p.provenance.resize(6);  // the case's own, without the seeds that need its model
     p.provenance.emplace_back("wind_seed", "");
     p.provenance.emplace_back("wave_seed", "");
   }
-  p.provenance.emplace_back("tdsim_version", TDSIM_VERSION);
+  p.provenance.emplace_back("tdsim_version", tdsim_version);
   p.provenance.emplace_back("tdsim_sha256", executable_sha256());
   p.provenance.emplace_back("inputs_sha256", p.inputs_sha256);
   return p;

@@ -175,6 +175,13 @@ void DisconController::call_library(double time) const {
   }
 }
 
+void DisconController::save_state(const std::any&, CheckpointWriter&) const {
+  throw meshes::InputError(fmt::format(
+      "DISCON library '{}': a run with it cannot be checkpointed, the library keeps its state to itself (tdsim does "
+      "not make the Bladed interface's pack and unpack calls, avrSWAP(1) = -8 and -9); run without --checkpoint-every",
+      settings_.library));
+}
+
 ControllerDemand DisconController::step(const ControllerInputs& in, std::any& state) const {
   Library& lib = *library_;
   auto& s = std::any_cast<State&>(state);

@@ -831,6 +831,20 @@ void LumpedMooring::held_step(Lines& lines, double h) const {
   advance(w, 0.0, lines.state, h);
 }
 
+void LumpedMooring::save_discrete(const std::any& discrete, CheckpointWriter& out) const {
+  const auto& lines = std::any_cast<const Lines&>(discrete);
+  out(lines, lines.quasi_static.has_value());
+  if (lines.quasi_static.has_value()) catenary_.save_discrete(lines.quasi_static, out);
+}
+
+void LumpedMooring::load_discrete(CheckpointReader& in, std::any& discrete) const {
+  auto& lines = std::any_cast<Lines&>(discrete);
+  bool quasi_static = false;
+  in(lines, quasi_static);
+  if (quasi_static != lines.quasi_static.has_value()) in.corrupt();
+  if (quasi_static) catenary_.load_discrete(in, lines.quasi_static);
+}
+
 std::any LumpedMooring::initial_discrete_state(const Context& c) const {
   Lines lines = settled_;
   if (c.q.size() != initial_.size() || c.q != initial_) {

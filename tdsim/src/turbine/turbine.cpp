@@ -173,6 +173,18 @@ void Turbine::update(const Context& c, std::any& discrete) const {
   aerodynamics(c, h, Solve::FullUpdate, &h);
 }
 
+void Turbine::save_discrete(const std::any& discrete, CheckpointWriter& out) const {
+  const auto& h = std::any_cast<const Held&>(discrete);
+  out(h);
+  controller_->save_state(h.controller, out);
+}
+
+void Turbine::load_discrete(CheckpointReader& in, std::any& discrete) const {
+  auto& h = std::any_cast<Held&>(discrete);
+  in(h);
+  controller_->load_state(in, h.controller);
+}
+
 Eigen::Vector3d Turbine::Blade::of(const Eigen::VectorXd& x) const {
   Eigen::Vector3d out = Eigen::Vector3d::Zero();
   if (modes > 0) out.head(modes) = x.segment(first_dof, modes);

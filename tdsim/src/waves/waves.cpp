@@ -25,11 +25,6 @@ long fft_size(long n) {
   }
 }
 
-namespace {
-
-constexpr double pi = std::numbers::pi;
-
-/// Two columns (t in s, η in m), '#' comments; strictly increasing times.
 std::vector<std::pair<double, double>> read_elevation(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw meshes::IoError(fmt::format("{}: cannot open the wave elevation file", path.string()));
@@ -53,6 +48,9 @@ std::vector<std::pair<double, double>> read_elevation(const std::filesystem::pat
   return samples;
 }
 
+namespace {
+
+constexpr double pi = std::numbers::pi;
 
 constexpr double megabyte = 1024.0 * 1024.0;
 
@@ -119,7 +117,12 @@ WaveField::WaveField(const Waves& waves, double duration, double ramp, double de
         density[k] = jonswap_density(w, waves.hs, waves.tp, gamma);
         variance += density[k] * delta_omega_;
       }
-      if (variance <= 0.0) throw meshes::InputError("the wave spectrum has no energy between omega_min and omega_max");
+      if (variance <= 0.0)
+        throw meshes::InputError(fmt::format(
+            "waves: the spectrum (tp = {} s) has no frequency of the run's grid (2π/simulation.duration = {:.4g} "
+            "rad/s) between omega_min = {:.4g} and omega_max = {:.4g} rad/s; lengthen simulation.duration or widen "
+            "the band",
+            waves.tp, delta_omega_, lo, hi));
       const double scale = waves.hs * waves.hs / 16.0 / variance;  // exact Hs on this grid
       std::mt19937_64 random(waves.seed);
       std::uniform_real_distribution<double> phase(0.0, 2.0 * pi);

@@ -31,6 +31,10 @@ struct DynamicInflowState {
   Eigen::Vector2d induced = Eigen::Vector2d::Zero();            ///< W, the dynamic induced velocity
   Eigen::Vector2d last_quasi_steady = Eigen::Vector2d::Zero();  ///< W_qs at the end of the last advance
   bool initialised = false;
+  template <class A, class S>  // for checkpoints (tdsim/checkpoint.hpp)
+  static void fields(A& a, S& s) {
+    a(s.intermediate, s.induced, s.last_quasi_steady, s.initialised);
+  }
 };
 
 struct DynamicInflowTimes {

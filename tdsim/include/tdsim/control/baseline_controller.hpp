@@ -118,6 +118,12 @@ class BaselineTurbineController final : public Controller {
   double sample_time() const override { return controller_.parameters().sample_time; }
   std::any initial_state() const override { return BaselineController::State{}; }
   ControllerDemand step(const ControllerInputs& in, std::any& state) const override;
+  void save_state(const std::any& state, CheckpointWriter& out) const override {
+    out(std::any_cast<const BaselineController::State&>(state));
+  }
+  void load_state(CheckpointReader& in, std::any& state) const override {
+    in(std::any_cast<BaselineController::State&>(state));
+  }
 
  private:
   BaselineController controller_;

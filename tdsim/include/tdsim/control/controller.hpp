@@ -9,6 +9,9 @@
 #include <array>
 #include <string>
 
+#include "meshes/error.hpp"
+#include "tdsim/checkpoint.hpp"
+
 namespace tdsim {
 
 /// What the turbine measures at an accepted step.
@@ -42,6 +45,17 @@ class Controller {
   /// Its demands at `in`: a sample when one is due, else the held ones; `state` is the caller's (the
   /// discrete state of the turbine), advanced by the call. The first call initialises.
   virtual ControllerDemand step(const ControllerInputs& in, std::any& state) const = 0;
+  /// Its state into a checkpoint, and back into `state` (its initial one). A controller that keeps
+  /// state of its own where tdsim cannot see it refuses (the default).
+  virtual void save_state(const std::any& state, CheckpointWriter& out) const {
+    (void)state;
+    (void)out;
+    throw meshes::InputError("the controller '" + name() + "' cannot be checkpointed");
+  }
+  virtual void load_state(CheckpointReader& in, std::any& state) const {
+    (void)in;
+    (void)state;
+  }
 };
 
 }  // namespace tdsim

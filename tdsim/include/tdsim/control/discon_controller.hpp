@@ -84,6 +84,9 @@ class DisconController final : public Controller {
   /// pitch or torque override, a contactor other than 0 or 1, or too many logging channels; Error
   /// when `state` is not the one of the last call (a rewind) or after finish().
   ControllerDemand step(const ControllerInputs& in, std::any& state) const override;
+  /// An InputError: the library keeps its state where tdsim cannot see it (the Bladed interface's
+  /// pack and unpack calls, avrSWAP(1) = −8 and −9, are not made).
+  void save_state(const std::any& state, CheckpointWriter& out) const override;
   /// The final call (record 1 = −1), once; nothing when the library was never called. InputError as
   /// step's when it fails.
   void finish();

@@ -30,6 +30,11 @@ struct CatenarySolution {
   double anchor_horizontal = 0.0;                  ///< N
   double anchor_vertical = 0.0;                    ///< N (> 0: the line pulls the anchor up)
   int iterations = 0;
+  template <class A, class S>  // for checkpoints (tdsim/checkpoint.hpp)
+  static void fields(A& a, S& s) {
+    a(s.horizontal, s.vertical, s.jacobian, s.stiffness, s.span, s.slack, s.seabed_length, s.anchor_horizontal,
+      s.anchor_vertical, s.iterations);
+  }
 };
 
 /// The line's (l, h) and ∂(l, h)/∂(H, V) at (H, V): equations (1)–(4) of the README's §1.

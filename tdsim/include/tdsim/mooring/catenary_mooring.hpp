@@ -29,6 +29,10 @@ class CatenaryMooring final : public Component {
     std::vector<CatenarySolution> lines;
     std::vector<Eigen::Vector3d> connects;
     std::vector<double> to_tension, from_tension;  ///< per line, N
+    template <class A, class S>                    // for checkpoints (tdsim/checkpoint.hpp)
+    static void fields(A& a, S& s) {
+      a(s.lines, s.connects, s.to_tension, s.from_tension);
+    }
   };
 
   /// InputError (naming the point) unless the water has a seabed and every fixed point lies on it.
@@ -36,6 +40,11 @@ class CatenaryMooring final : public Component {
   std::string name() const override { return "catenary mooring"; }
   std::any initial_discrete_state(const Context& c) const override;
   void update(const Context& c, std::any& discrete) const override;
+  /// The held solve (the next solve's start) into a checkpoint, and back.
+  void save_discrete(const std::any& discrete, CheckpointWriter& out) const override {
+    out(std::any_cast<const Solved&>(discrete));
+  }
+  void load_discrete(CheckpointReader& in, std::any& discrete) const override { in(std::any_cast<Solved&>(discrete)); }
   void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
   /// −∂F/∂q of the platform's DOFs at the model's operating point, by central differences of the

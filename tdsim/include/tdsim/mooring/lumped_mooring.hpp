@@ -34,6 +34,11 @@ class LumpedMooring final : public Component {
     /// less that difference in the settled state at the initial offsets (N, N m).
     Eigen::VectorXd excess;
     std::any quasi_static;  ///< the catenary's solution at t (its warm start)
+    /// For checkpoints (tdsim/checkpoint.hpp): all but quasi_static, which is the catenary's.
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.t, s.state, s.vessel_position, s.vessel_velocity, s.to_tension, s.from_tension, s.excess);
+    }
   };
 
   /// InputError unless the catenary can model the same system (a seabed, fixed points on it) — it
@@ -47,6 +52,8 @@ class LumpedMooring final : public Component {
   std::any initial_discrete_state(const Context& c) const override;
   /// Advances the lines from the held time to c.t in sub-steps of line_step() or less.
   void update(const Context& c, std::any& discrete) const override;
+  void save_discrete(const std::any& discrete, CheckpointWriter& out) const override;
+  void load_discrete(CheckpointReader& in, std::any& discrete) const override;
   void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
   /// The quasi-static catenary's stiffness at rest.

@@ -39,6 +39,11 @@ class Turbine final : public Component {
     std::array<Eigen::Vector3d, 3> blade_moment{};        ///< per blade, their moment about the apex
     Eigen::Vector3d disc_wind = Eigen::Vector3d::Zero();  ///< mean relative wind over the elements, world
     double skew = 0.0;                                    ///< rad
+    template <class A, class S>                           // for checkpoints (tdsim/checkpoint.hpp)
+    static void fields(A& a, S& s) {
+      a(s.force, s.moment, s.axis, s.apex, s.apex_jacobian, s.modal, s.blade_force, s.blade_moment, s.disc_wind,
+        s.skew);
+    }
   };
   /// What the turbine carries between steps.
   struct Held {
@@ -55,6 +60,12 @@ class Turbine final : public Component {
     /// at that state reuse them (the same induction, the same loads).
     Eigen::VectorXd q, v;
     Aero aero;
+    /// For checkpoints (tdsim/checkpoint.hpp): all but the controller's state, which is the controller's.
+    template <class A, class S>
+    static void fields(A& a, S& s) {
+      a(s.demand, s.axial, s.tangential, s.warm, s.inflow, s.separation, s.alpha, s.time, s.disc_induction,
+        s.disc_speed, s.q, s.v, s.aero);
+    }
   };
 
   Turbine(const Structure& structure, const TurbineConfig& config, std::shared_ptr<const WindField> wind,
@@ -64,6 +75,8 @@ class Turbine final : public Component {
   void initial_rates(Eigen::Ref<Eigen::VectorXd> v) const override;
   std::any initial_discrete_state(const Context& c) const override;
   void update(const Context& c, std::any& discrete) const override;
+  void save_discrete(const std::any& discrete, CheckpointWriter& out) const override;
+  void load_discrete(CheckpointReader& in, std::any& discrete) const override;
   void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
   void prescribed_inputs(const std::any& discrete, Eigen::Ref<Eigen::VectorXd> u) const override;

@@ -31,6 +31,11 @@ class ConvolutionRadiation {
   double dt() const { return kernel_->k.dt; }
   int dof_count() const { return kernel_->k.dof_count(); }
   long pushes() const { return pushes_; }
+  /// The history, for a checkpoint (tdsim/checkpoint.hpp); the kernel is the model's.
+  template <class A, class S>
+  static void fields(A& a, S& s) {
+    a(s.history_, s.pushes_, s.older_part_, s.next_part_, s.k0_last_, s.k1_last_);
+  }
 
  private:
   /// What never changes, shared by the copies (a copy is a history, the State's value).

@@ -40,6 +40,12 @@ class ConvolutionMemory final : public Component {
   std::string name() const override { return "radiation (convolution)"; }
   std::any initial_discrete_state(const Context& c) const override;
   void update(const Context& c, std::any& discrete) const override;
+  void save_discrete(const std::any& discrete, CheckpointWriter& out) const override {
+    out(std::any_cast<const ConvolutionRadiation&>(discrete));
+  }
+  void load_discrete(CheckpointReader& in, std::any& discrete) const override {
+    in(std::any_cast<ConvolutionRadiation&>(discrete));
+  }
   void add_loads(const Context& c, Eigen::Ref<const Eigen::VectorXd> x, const std::any& discrete, Loads& loads,
                  Eigen::Ref<Eigen::VectorXd> rates, std::vector<double>& scratch) const override;
   void add_mass(Eigen::MatrixXd& mass) const override { mass += database_.added_mass_infinite; }
