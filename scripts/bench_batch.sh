@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of `tdsim batch` (README "Performance", the batch runner): four WindWEC load cases with the
+# Benchmark of `tdsim batch` (tdsim/README.md, *Performance*, the batch runner): four WindWEC load cases with the
 # elastic turbine (examples/windwec/fowt-pitching.yaml, LC1–LC4, 4,100 s each as in the study) run serially, with
 # --jobs 2 and on 2 MPI ranks (mpirun -n 2, one case at a time each); the wall time of each, the
 # speedups, and the runner's overhead: its wall time against the sum of its cases' own (serial run).

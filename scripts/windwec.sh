@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The WindWEC study of the paper from one command (issue #15; README "The WindWEC study"): mesh →
+# The WindWEC study of the paper from one command (issue #15; examples/README.md, *The WindWEC study*): mesh →
 # generalized modes → coefficients (each step cached: rerun only when its inputs or its executable
 # changed) → `tdsim batch examples/windwec/study.yaml` (static equilibria, free decays, LC1–LC4 for
 # the pitching and heaving WindWEC and the isolated FOWT, the same without coupling, the PTO sweep;

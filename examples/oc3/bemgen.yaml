@@ -1,6 +1,6 @@
 # bemgen case: the OC3-Hywind spar in 320 m of water (finite depth), rigid modes, the database of
 # examples/oc3/regular.yaml and jonswap.yaml (scripts/demo.sh runs it). Compare with the real WAMIT
-# run in ../../../shared/data/oc3 (Spar.1, Spar.3): README, bemgen, "OC3 spar against the real WAMIT run".
+# run in ../../../shared/data/oc3 (Spar.1, Spar.3): bemgen/README.md, "OC3 spar against the real WAMIT run".
 # Mesh first:  build/bin/meshes build examples/oc3/substructure.yaml -o out/oc3/oc3.gdf
 substructure: substructure.yaml
 mesh: ../../out/oc3/oc3.gdf

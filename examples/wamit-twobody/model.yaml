@@ -1,4 +1,4 @@
-# Bringing your own WAMIT files (README "tdsim"): a two-body WAMIT-format database without our sidecar
+# Bringing your own WAMIT files (tdsim/README.md, *Bringing your own WAMIT files*): a two-body WAMIT-format database without our sidecar
 # (wamit/windwec2.*, 12 modes: 6 per body about its own origin) run through approach: multibody, the
 # float's slider joint relating the bodies and a linear PTO between them. Tower/RNA, mooring and the
 # additional terms as examples/windwec/hydro-heaving.yaml.

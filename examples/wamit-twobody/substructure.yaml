@@ -1,4 +1,4 @@
-# The two bodies of examples/wamit-twobody (README "Bringing your own WAMIT files"): WindWEC heaving
+# The two bodies of examples/wamit-twobody (tdsim/README.md, *Bringing your own WAMIT files*): WindWEC heaving
 # (examples/windwec/substructure-heaving.yaml: the OC3-Hywind spar and a conical float on a vertical
 # slider 20 m away) with coarse panels, so that its two-body database stays small.
 name: wamit-twobody

@@ -4,7 +4,7 @@
 # case names are <group>-<model>-<label>…; `set` keys are tdsim's --set keys (later ones win:
 # study, model, group, vary label); paths in them are relative to the model file.
 #
-# Choices where the paper is silent (README "The WindWEC study"):
+# Choices where the paper is silent (examples/README.md, *The WindWEC study*):
 # - Static equilibria and free decays on the hydro models (the tower and RNA rigid, as attachments;
 #   no wind): the paper's "absence of any environmental load". Its table 3 reports one period per
 #   DOF; our decays use PTO 1 (the least damped) so that the WEC's own period shows.

@@ -183,7 +183,7 @@ PanelMesh revolve(const std::vector<Eigen::Vector2d>& nodes, const Component& c,
 // Corners of the wetted profile below the waterline that turn by more than 45° (a keel or deck
 // edge): the flow is singular along such an edge, and panels sized for the smooth parts leave an
 // error of the order of the edge panels' size there (OC3 heave added mass: 2.7 % at 1.5 m,
-// ≤ 0.3 % at 0.3 m; README, meshes).
+// ≤ 0.3 % at 0.3 m; meshes/README.md).
 std::vector<Eigen::Vector2d> sharp_corners(const std::vector<Eigen::Vector2d>& wet) {
   std::vector<Eigen::Vector2d> corners;
   for (std::size_t k = 1; k + 1 < wet.size(); ++k) {

@@ -1,6 +1,6 @@
-// tdsim: the time-domain simulator's CLI (README "tdsim"). Subcommands run, static, decay, eig, rao
-// (each takes --set key=value and --json), powercurve (a turbine file) and batch (a study file). Errors are one
-// sentence and exit code 1.
+// tdsim: the time-domain simulator's CLI (tdsim/README.md, *Command line and files*). Subcommands run, static, decay,
+// eig, rao (each takes --set key=value and --json), powercurve (a turbine file) and batch (a study file). Errors are
+// one sentence and exit code 1.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -130,7 +130,18 @@ int run(const Common& c, const Checkpoints& checkpoints) {
   tdsim::check_disk_space(system, options, config.output.file);
   const auto start =
       options.resume ? tdsim::State{} : system.initial_state(start_offsets(system) + system.initial_state().q);
-  const auto result = tdsim::simulate(system, start, options);
+  tdsim::RunResult result;
+  try {
+    result = tdsim::simulate(system, start, options);
+  } catch (const tdsim::RunStopped& stopped) {
+    // What the run has, marked INCOMPLETE, then the error (exit code 1).
+    meshes::AtomicOutputs partial;
+    partial.write(config.output.file,
+                  [&](std::ostream& o) { tdsim::write_out(o, system, stopped.partial, stopped.what()); });
+    partial.commit();
+    throw meshes::Error(
+        fmt::format("{} (the outputs until then, marked INCOMPLETE: {})", stopped.what(), config.output.file.string()));
+  }
   meshes::AtomicOutputs outputs;
   outputs.write(config.output.file, [&](std::ostream& o) { tdsim::write_out(o, system, result); });
   outputs.write(statistics_path(config.output.file),

@@ -326,15 +326,59 @@ void System::rates(const ContinuousState& s, const std::vector<std::any>& discre
     w.factor.compute(w.mass);
     acceleration = w.force;
     w.factor.solveInPlace(acceleration);
-    return;
+  } else {
+    // Some DOFs held (a fixed base): M_ff q̈_f = Q_f, q̈ = 0 on the held ones.
+    w.free_mass = w.mass(free_dofs_, free_dofs_);
+    w.free_force = w.force(free_dofs_);
+    w.factor.compute(w.free_mass);
+    w.factor.solveInPlace(w.free_force);
+    acceleration.setZero(dof_count());
+    acceleration(free_dofs_) = w.free_force;
   }
-  // Some DOFs held (a fixed base): M_ff q̈_f = Q_f, q̈ = 0 on the held ones.
-  w.free_mass = w.mass(free_dofs_, free_dofs_);
-  w.free_force = w.force(free_dofs_);
-  w.factor.compute(w.free_mass);
-  w.factor.solveInPlace(w.free_force);
-  acceleration.setZero(dof_count());
-  acceleration(free_dofs_) = w.free_force;
+  if (!acceleration.allFinite() || !state_rates.allFinite())
+    throw meshes::Error(
+        fmt::format("the rates are not finite at t = {:.6g} s: {}", s.t, non_finite_source(s, discrete)));
+}
+
+std::string System::non_finite_source(const ContinuousState& s, const std::vector<std::any>& discrete) const {
+  const auto& names = dof_names();
+  for (Eigen::Index k = 0; k < s.q.size(); ++k) {
+    if (!std::isfinite(s.q[k]) || !std::isfinite(s.v[k]))
+      return fmt::format("{} is not finite: the step is unstable (reduce simulation.dt)", names[std::size_t(k)]);
+  }
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    if (!s.x.segment(state_offsets_[k], components_[k]->continuous_state_count()).allFinite())
+      return fmt::format("the {}'s own states are not finite: the step is unstable (reduce simulation.dt)",
+                         components_[k]->name());
+  }
+  // Each component alone, on a zero force: the first whose loads or own rates are not finite.
+  Eigen::MatrixXd mass;
+  Eigen::VectorXd force, prescribed;
+  Jacobian jacobian;
+  CarriedFrames frames;
+  prescribed_inputs(discrete, prescribed);
+  structure_.dynamics(s.q, s.v, mass, force, jacobian, prescribed, &frames);
+  for (Eigen::Index k = 0; k < force.size(); ++k) {
+    if (!std::isfinite(force[k]) || !mass.row(k).allFinite())
+      return fmt::format("the structure's inertia is not finite on {}", names[std::size_t(k)]);
+  }
+  const Context c(s.t, s.q, s.v, structure_, nullptr, &frames);
+  std::vector<double> scratch;
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    Eigen::VectorXd alone = Eigen::VectorXd::Zero(dof_count());
+    Eigen::VectorXd own = Eigen::VectorXd::Zero(state_count_);
+    Loads loads(alone, c);
+    const int offset = state_offsets_[k], count = components_[k]->continuous_state_count();
+    components_[k]->add_loads(c, s.x.segment(offset, count), discrete[k], loads, own.segment(offset, count), scratch);
+    for (Eigen::Index d = 0; d < alone.size(); ++d) {
+      if (!std::isfinite(alone[d]))
+        return fmt::format("the {} gave a load on {} that is not finite", components_[k]->name(),
+                           names[std::size_t(d)]);
+    }
+    if (!own.allFinite())
+      return fmt::format("the {} gave rates of its own states that are not finite", components_[k]->name());
+  }
+  return "the mass matrix cannot be solved (not positive definite)";
 }
 
 void System::prescribed_inputs(const std::vector<std::any>& discrete, Eigen::VectorXd& u) const {

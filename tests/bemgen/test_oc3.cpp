@@ -123,7 +123,7 @@ TEST_F(Oc3, HydrostaticsMatchWamit) {
 // Where the seabed matters (k₀h < 3, ω < 0.3 rad/s) the finite-depth solver; from ω = 0.4 on, deep
 // water, which differs from the 320 m solution there by < 0.3 % (checked at ω = 0.4, B33 the most:
 // 0.16 %; less beyond).
-// Measured with the example's 1,860 panels at all 49 WAMIT frequencies in 0.1–2.5 rad/s (README):
+// Measured with the example's 1,860 panels at all 49 WAMIT frequencies in 0.1–2.5 rad/s (bemgen/README.md):
 // A11 +1.33 %, A33 +0.28 %, A55 +1.30 %, A15 −1.32 %, B11 +1.57 %, B33 +0.39 %, B55 +1.75 %,
 // |X1| +0.70 %, |X3| −0.35 %, |X5| +0.69 % of each curve's maximum at worst.
 TEST_F(Oc3, RadiationAndExcitationMatchWamitWithinThreePercent) {

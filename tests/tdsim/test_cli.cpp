@@ -79,6 +79,30 @@ TEST(TdsimCli, OutputsBeyondTheFreeDiskOrMemoryAreRefusedWithTheNumbers) {
   }
 }
 
+TEST(TdsimCli, ARunThatStopsKeepsTheRowsSoFarMarkedIncomplete) {
+  // OC3 with a pitch spring of −1e10 N m/rad (more than its hydrostatic and mooring restoring)
+  // started at 0.01 rad capsizes: the run stops when pitch passes 90° with the time and the DOF,
+  // exits 1, and writes the rows it has with the .out's first line marked INCOMPLETE (no summary).
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("tdsim-cli-stopped");
+  const auto r = test::run_tool("tdsim", "run " + oc3_arguments(dir,
+                                                                "--set 'hydro.additional_stiffness={pitch: -1e10}' "
+                                                                "--set 'initial={pitch: 0.01}' --quiet"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("the simulation ran away at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("pitch reached"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(the outputs until then, marked INCOMPLETE: "), std::string::npos) << r.err;
+  std::ifstream out(dir / "oc3.out");
+  std::string first, line;
+  std::getline(out, first);
+  EXPECT_EQ(first.rfind("INCOMPLETE: the run stopped (the simulation ran away at t = ", 0), 0u) << first;
+  int rows = 0;
+  for (int i = 0; i < 4; ++i) std::getline(out, line);
+  while (std::getline(out, line)) ++rows;
+  EXPECT_GT(rows, 10);
+  EXPECT_FALSE(std::filesystem::exists(dir / "oc3.summary.yaml"));
+}
+
 // Two independent routes to the heave natural period: the eigen-analysis with A(ω_n), and the
 // spectrum of a time-domain free decay with the full radiation memory.
 TEST(TdsimCli, EigenPeriodsAgreeWithFreeDecay) {

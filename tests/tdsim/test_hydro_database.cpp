@@ -1,4 +1,4 @@
-// tdsim's WAMIT reader: dimensionalisation (README, bemgen "Outputs": Ā = A/(ρL^k), B̄ = B/(ρωL^k),
+// tdsim's WAMIT reader: dimensionalisation (bemgen/README.md, "Outputs": Ā = A/(ρL^k), B̄ = B/(ρωL^k),
 // C̄ = C/(ρgL^(k−1)), X̄ = X/(ρgL^m), k = 3 + rotations among i, j, m = 2 + rotation of i), the limits
 // PER = −1 / 0, interpolation, errors; and the real WAMIT output of the OC3 spar (../shared/data/oc3).
 // SI units throughout.

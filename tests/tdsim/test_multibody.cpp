@@ -148,7 +148,7 @@ TEST_F(Multibody, ReducedCoefficientsEqualTheGeneralizedDatabase) {
 }
 
 // The consistent C against two routes it is not computed from: (1) the generalized database's .hst,
-// where bemgen writes its exact linearisation from the whole mesh (README, bemgen "Outputs"); (2) the
+// where bemgen writes its exact linearisation from the whole mesh (bemgen/README.md, "Outputs"); (2) the
 // Hessian of the buoyancy potential by central differences of shapefn's moved_point — the waterplane
 // term ρg ∬ w_i w_j dA (meshes' waterplane moments, w affine per component) plus −ρg V_c ∂²z_B,c/∂q_i∂q_j
 // — with WAMIT's rotation convention on the platform's rotations (C46 = −ρgV x_B, C64 = 0, as the

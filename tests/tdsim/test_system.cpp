@@ -533,6 +533,33 @@ TEST(System, FlexibleModesAreCheckedAtLoad) {
   EXPECT_NE(error(two, ", approach: multibody").find("need approach: generalized"), std::string::npos);
 }
 
+// Rates that are not finite are traced to where they came from: a heave stiffness of 1e308 N/m at
+// 10 m of heave overflows in the hydrostatics, which the error names with the DOF and the time.
+TEST(System, RatesThatAreNotFiniteNameTheComponentAndTheDof) {
+  auto h = cylinder_hydro(0.0);
+  h.stiffness(2, 2) = 1.0e308;
+  const tdsim::System system(cylinder_model("overflow", h, "simulation: {duration: 10, dt: 0.01}\n"));
+  auto s = system.initial_state();
+  s.q[2] = 10.0;
+  s.t = 2.5;
+  Eigen::VectorXd acceleration, rates;
+  try {
+    system.rates(s, acceleration, rates);
+    ADD_FAILURE() << "no error";
+  } catch (const meshes::Error& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("the rates are not finite at t = 2.5 s: the ", 0), 0u) << message;
+    EXPECT_NE(message.find("gave a load on heave that is not finite"), std::string::npos) << message;
+  }
+  s.q[2] = std::nan("");  // a state that is not finite: the step, not a component
+  try {
+    system.rates(s, acceleration, rates);
+    ADD_FAILURE() << "no error";
+  } catch (const meshes::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("heave is not finite: the step is unstable"), std::string::npos) << e.what();
+  }
+}
+
 // An unstable pitch (hydrostatic −4e8 N m/rad against gravity's 1.6e8) grows as e^{t/1.2 s} and stays
 // finite while the platform turns over: the run stops at 90° with the DOF and the time.
 TEST(System, RunawayAmplitudeStopsTheRunWithTheDofAndTime) {
@@ -551,6 +578,12 @@ TEST(System, RunawayAmplitudeStopsTheRunWithTheDofAndTime) {
     // from 0.001 rad to π/2 at the growth rate 1/τ: t ≈ τ ln(1571 / 2) (cosh start), τ ≈ 1.2 s
     EXPECT_GT(t, 4.0);
     EXPECT_LT(t, 15.0);
+    // The rows up to the stop are kept (the CLI writes them, marked INCOMPLETE).
+    const auto* stopped = dynamic_cast<const tdsim::RunStopped*>(&e);
+    ASSERT_NE(stopped, nullptr);
+    ASSERT_FALSE(stopped->partial.rows.empty());
+    EXPECT_LE(stopped->partial.rows.back()[0], t + 0.01);
+    EXPECT_GT(stopped->partial.rows.back()[0], t - 1.0);
   }
 }
 

@@ -91,8 +91,8 @@ struct HydroDatabase {
 };
 
 /// Reads <prefix>.1, .hst and, when present, .3 (+ <prefix>.yaml, bemgen's sidecar) through
-/// bemgen/format and redimensionalises with the water's density and gravity (WAMIT rule: README,
-/// bemgen "Outputs"; ULEN `ulen` when given, else the sidecar's, else the .out's, else 1). A
+/// bemgen/format and redimensionalises with the water's density and gravity (WAMIT rule: bemgen/README.md,
+/// "Outputs"; ULEN `ulen` when given, else the sidecar's, else the .out's, else 1). A
 /// <prefix>.out beside them is read (bemgen/format/wamit_out.hpp); where it disagrees with `water` or
 /// `ulen` those win, with a note. Errors (meshes::InputError / IoError): those of the format's readers
 /// (bemgen/format/wamit.hpp: a missing .1 or .hst, an unparsable line, NaN/Inf, a mode index beyond

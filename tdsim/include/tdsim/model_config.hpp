@@ -1,4 +1,4 @@
-// The tdsim model file (YAML, README "tdsim"): typed and validated on load — unknown keys are
+// The tdsim model file (YAML, tdsim/README.md, *Command line and files*): typed and validated on load — unknown keys are
 // errors, paths are relative to the file, every error names file, line and key. Nothing here knows
 // the DOF list yet; names are resolved when the system is built (system.hpp). SI units, angles in
 // rad except keys ending in _deg.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "meshes/error.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/system.hpp"
 
@@ -105,7 +106,16 @@ struct RunOptions {
 };
 RunOptions run_options(const System& system);
 
+/// A run that stopped in its middle (not finite, ran away, a wind point off its grid …): its message
+/// says when and where; `partial` holds the rows up to the last accepted output time.
+class RunStopped : public meshes::Error {
+ public:
+  RunStopped(const std::string& message, RunResult partial) : meshes::Error(message), partial(std::move(partial)) {}
+  RunResult partial;
+};
+
 /// Integrates from `initial`; a time step the integrator cannot hold is an InputError with a suggestion.
+/// An error after the first step is a RunStopped with the rows so far.
 /// With checkpoints, a component or controller whose state cannot be written is an InputError before
 /// the first step.
 RunResult simulate(const System& system, State initial, const RunOptions& options);
@@ -116,7 +126,8 @@ RunResult simulate(const System& system, State initial, const RunOptions& option
 void check_disk_space(const System& system, const RunOptions& options, const std::filesystem::path& out);
 
 /// OpenFAST-style text output: header lines, channel names, units in parentheses, tab-separated rows.
-void write_out(std::ostream& out, const System& system, const RunResult& result);
+/// A run that stopped (`stopped`: why) is marked INCOMPLETE on the first header line.
+void write_out(std::ostream& out, const System& system, const RunResult& result, const std::string& stopped = "");
 /// One time's polylines (m) as legacy VTK POLYDATA, one LINES cell each.
 void write_shapes_vtk(std::ostream& out, const std::vector<std::vector<Eigen::Vector3d>>& lines, double t);
 /// A ParaView collection (.pvd) of `files` (relative to it) at `times` (s).

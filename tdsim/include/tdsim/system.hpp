@@ -69,7 +69,8 @@ class System {
   /// decay's start: the mooring lines settle at the offset).
   State initial_state(const Eigen::VectorXd& offsets) const;
   /// q̈ and ẋ at the continuous state `s` with the components' discrete states held at `discrete`;
-  /// `w.force` keeps the generalized force.
+  /// `w.force` keeps the generalized force. A q̈ or ẋ that is not finite is an Error saying where it
+  /// came from (non_finite_source).
   void rates(const ContinuousState& s, const std::vector<std::any>& discrete, Eigen::VectorXd& acceleration,
              Eigen::VectorXd& state_rates, RatesWorkspace& w) const;
   void rates(const State& s, Eigen::VectorXd& acceleration, Eigen::VectorXd& state_rates) const;
@@ -97,6 +98,9 @@ class System {
   const std::vector<std::string>& notes() const { return notes_; }
 
  private:
+  /// What made the rates at `s` not finite: a DOF of the state itself (an unstable step), the
+  /// structure's inertia, or the first component whose load (on which DOF) or own rates are not.
+  std::string non_finite_source(const ContinuousState& s, const std::vector<std::any>& discrete) const;
   /// Notes when the model's slowest natural frequency or more than 1 % of the sea's variance lies
   /// outside the database's frequencies (where A, B and X are extrapolated).
   void note_table_range();

@@ -222,7 +222,7 @@ ControllerDemand DisconController::step(const ControllerInputs& in, std::any& st
   record(w, 11) = lib.last_pitch_demand;
   set(12, 0.0);
   set(13, settings_.demanded_power);
-  set(14, in.generator_torque * in.generator_speed);  // shaft power: the generator's (see README)
+  set(14, in.generator_torque * in.generator_speed);  // shaft power: the generator's (see src/control/README.md)
   set(15, in.electrical_power);
   set(16, settings_.optimal_mode_gain);
   set(17, settings_.min_optimal_mode_speed);

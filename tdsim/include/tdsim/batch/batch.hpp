@@ -1,4 +1,4 @@
-// The batch runner (README "tdsim batch"): a study's cases run as child processes of this tdsim
+// The batch runner (tdsim/README.md, *Batch runs*): a study's cases run as child processes of this tdsim
 // (`tdsim <analysis> <model> --set … --json`), `jobs` at a time, and on MPI ranks through a
 // CaseExchange; one CSV table of every case's statistics with its overrides and provenance. A case
 // whose inputs (every file its model reads, its overrides, this executable) and outputs are

@@ -1,4 +1,4 @@
-// A study (README "tdsim batch"): many tdsim runs from named base models and a table of overrides
+// A study (tdsim/README.md, *Batch runs*): many tdsim runs from named base models and a table of overrides
 // (the `--set` keys), listed in one YAML file — groups of cases, each the cross product of its
 // models and its `vary` axes. Nothing here runs anything (batch.hpp does).
 #pragma once
