@@ -7,6 +7,7 @@
 
 #include "meshes/config.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "meshes/hydrostatics.hpp"
 #include "meshes/mesh_io.hpp"
 #include "shapefn/kinematics.hpp"
@@ -60,7 +61,7 @@ Case load_case(const std::filesystem::path& path, const std::vector<std::string>
     c.substructure.water.depth = meshes::parse_water_depth(water->child("depth"));
   }
   c.mesh_path = root.path("mesh");
-  if (!std::filesystem::exists(meshes::tags_path(c.mesh_path))) {
+  if (!meshes::path_exists(meshes::tags_path(c.mesh_path))) {
     root.child("mesh").fail(
         fmt::format("mesh '{}' has no .tags sidecar; 'meshes build' writes one", c.mesh_path.string()));
   }

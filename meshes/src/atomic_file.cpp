@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 
 namespace meshes {
 
@@ -18,7 +19,7 @@ AtomicOutputs::~AtomicOutputs() {
 
 void AtomicOutputs::write(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer) {
   const auto directory = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
-  if (!std::filesystem::is_directory(directory)) {
+  if (!meshes::is_directory(directory)) {
     throw IoError(fmt::format("cannot write '{}': directory '{}' does not exist", path.string(), directory.string()));
   }
   auto temporary = path;

@@ -9,12 +9,13 @@
 
 #include "meshes/cad.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "meshes/mesh_io.hpp"
 
 namespace meshes {
 
 TriangleSoup import_triangles(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError(fmt::format("cannot open '{}'", path.string()));
+  if (!meshes::is_file(path)) throw IoError(fmt::format("cannot open '{}'", path.string()));
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);

@@ -9,6 +9,7 @@
 
 #include "meshes/cad.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 
 namespace meshes {
 
@@ -193,7 +194,7 @@ PanelMesh read_gdf(const std::filesystem::path& path, GdfHeader* header) {
         4, fmt::format("{} of its {} panels have fewer than 3 distinct vertices", panels - mesh.panel_count(), panels));
   }
   if (header) *header = {ulen_grav[0], ulen_grav[1]};
-  if (std::filesystem::exists(tags_path(path))) read_tags(tags_path(path), mesh);
+  if (meshes::path_exists(tags_path(path))) read_tags(tags_path(path), mesh);
   return mesh;
 }
 
@@ -252,7 +253,7 @@ void write_obj(std::ostream& out, const PanelMesh& mesh, const std::string& titl
 }
 
 PanelMesh read_mesh(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError(fmt::format("cannot open '{}'", path.string()));
+  if (!meshes::is_file(path)) throw IoError(fmt::format("cannot open '{}'", path.string()));
   if (extension_of(path) == ".gdf") return read_gdf(path);
   const auto soup = import_triangles(path);
   PanelMesh mesh;

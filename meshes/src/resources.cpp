@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "meshes/files.hpp"
+
 namespace meshes {
 
 namespace {
@@ -47,7 +49,7 @@ double available_memory_bytes() {
 
 double free_disk_bytes(const std::filesystem::path& path) {
   auto existing = std::filesystem::absolute(path);
-  while (!std::filesystem::exists(existing) && existing.has_parent_path() && existing != existing.parent_path())
+  while (!meshes::path_exists(existing) && existing.has_parent_path() && existing != existing.parent_path())
     existing = existing.parent_path();
   std::error_code error;
   const auto space = std::filesystem::space(existing, error);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 
 namespace meshes {
 
@@ -72,7 +73,7 @@ Geometry parse_geometry(const ConfigNode& node) {
     node.allow_only({"type", "path", "scale", "rotation_deg"});
     FileGeometry file{node.path("path"), node.has("scale") ? node.positive("scale") : 1.0,
                       node.vector3_or("rotation_deg", Eigen::Vector3d::Zero())};
-    if (!std::filesystem::is_regular_file(file.path)) {
+    if (!meshes::is_file(file.path)) {
       node.child("path").fail(fmt::format("file '{}' does not exist", file.path.string()));
     }
     return file;

@@ -7,6 +7,7 @@
 #include "meshes/atomic_file.hpp"
 #include "meshes/cli.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "meshes/json.hpp"
 #include "meshes/mesh_io.hpp"
 #include "shapefn/kinematics.hpp"
@@ -60,7 +61,7 @@ std::string matrix_text(const Eigen::MatrixXd& m) {
 int run(const std::string& input, const std::string& mesh_path, const std::string& output, const std::string& vtk,
         bool json_output, const std::vector<std::string>& displace, const std::vector<std::string>& check) {
   const auto substructure = meshes::load_substructure(input);
-  if (!std::filesystem::exists(meshes::tags_path(mesh_path))) {
+  if (!meshes::path_exists(meshes::tags_path(mesh_path))) {
     throw meshes::InputError(fmt::format("mesh '{}' has no .tags sidecar ('{}'); 'meshes build' writes one", mesh_path,
                                          meshes::tags_path(mesh_path).string()));
   }

@@ -10,6 +10,7 @@
 #include "bemgen/format/sidecar.hpp"
 #include "bemgen/format/wamit.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "shapefn/kinematics.hpp"
 #include "tdsim/radiation.hpp"
 
@@ -104,7 +105,7 @@ void default_modes(HydroDatabase& db, int n, const std::filesystem::path& file) 
 
 std::optional<std::filesystem::path> wamit_out_beside(const std::filesystem::path& prefix) {
   const auto file = with(prefix, ".out");
-  if (!std::filesystem::is_regular_file(file)) return std::nullopt;
+  if (!meshes::is_file(file)) return std::nullopt;
   std::ifstream in(file);
   std::string first;
   std::getline(in, first);
@@ -121,7 +122,7 @@ HydroDatabase read_wamit(const std::filesystem::path& prefix, const meshes::Wate
   db.gravity = water.gravity;
   db.ulen = ulen.value_or(1.0);
   const auto tables = bemgen::format::read_wamit_tables(prefix);
-  db.has_sidecar = std::filesystem::is_regular_file(with(prefix, ".yaml"));
+  db.has_sidecar = meshes::is_file(with(prefix, ".yaml"));
   if (db.has_sidecar) read_sidecar(db, water, ulen);
   if (const auto out = wamit_out_beside(prefix)) {
     db.out = bemgen::format::read_wamit_out(*out);

@@ -14,6 +14,7 @@
 
 #include "meshes/config.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "tdsim/hydro_database.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/mooring/mooring_file.hpp"
@@ -259,8 +260,7 @@ MooringSystem parse_mooring_system(const ConfigNode& node, double depth) {
     }
     node.allow_only({"type", "file", "solver"});
     const auto file = node.path("file");
-    if (!std::filesystem::is_regular_file(file))
-      node.child("file").fail(fmt::format("file '{}' does not exist", file.string()));
+    if (!meshes::is_file(file)) node.child("file").fail(fmt::format("file '{}' does not exist", file.string()));
     auto m = read_mooring_file(file, depth);
     if (const auto o = node.optional_child("solver")) parse_lumped_options(*o, m.lumped);
     return m;
@@ -408,7 +408,7 @@ Waves parse_waves(const ConfigNode& node) {
     w.type = Waves::Type::Elevation;
     w.omega_max = non_negative_or(node, "omega_max", 0.0);
     w.file = node.path("file");
-    if (!std::filesystem::is_regular_file(w.file)) {
+    if (!meshes::is_file(w.file)) {
       node.child("file").fail(fmt::format("file '{}' does not exist", w.file.string()));
     }
   } else {
@@ -588,7 +588,7 @@ meshes::Substructure ground(const std::filesystem::path& model) {
 std::vector<std::filesystem::path> input_files(const ConfigNode& root, const ModelConfig& m) {
   std::vector<std::filesystem::path> files{m.file};
   const auto add = [&](const std::filesystem::path& p) {
-    if (!p.empty() && std::filesystem::is_regular_file(p)) files.push_back(p);
+    if (!p.empty() && meshes::is_file(p)) files.push_back(p);
   };
   if (root.has("substructure")) add(root.path("substructure"));
   if (m.base == Base::Floating) {

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "meshes/resources.hpp"
 #include "tdsim/integrators.hpp"
 #include "tdsim/structure/turbine_structure.hpp"
@@ -220,7 +221,7 @@ void write_run_checkpoint(const RunOptions& o, const System& system, Stepper& st
 /// seconds the run had taken.
 std::pair<long, double> read_run_checkpoint(const RunOptions& o, const System& system, Stepper& stepper, RunResult& r,
                                             State& s) {
-  if (!std::filesystem::is_regular_file(o.checkpoint))
+  if (!meshes::is_file(o.checkpoint))
     throw meshes::InputError(
         fmt::format("--resume: there is no checkpoint '{}' (a run with --checkpoint-every "
                     "writes it)",

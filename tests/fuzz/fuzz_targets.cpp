@@ -37,37 +37,40 @@ std::filesystem::path scratch() {
 
 const std::filesystem::path source = SOURCE_DIR;
 
-/// A WAMIT database of the fuzzed file and the other two of tests/fuzz/database/small (two bodies,
-/// two periods and the infinite frequency, cut from the two-body example's).
+/// The files a reader needs beside the fuzzed one, copied from the project once (source, name): no
+/// readers write them, and a copy per input would meet libFuzzer's end-of-run signal in the middle
+/// of a system call (EINTR), a finding of the harness, not of a reader.
+void beside(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& files) {
+  for (const auto& [from, name] : files) {
+    if (!std::filesystem::exists(file.parent_path() / name))
+      std::filesystem::copy_file(source / from, file.parent_path() / name);
+  }
+}
+
+/// A WAMIT database of the fuzzed file (<target>.1, .3 or .hst) and the other two of
+/// tests/fuzz/database/small (two bodies, two periods and the infinite frequency, cut from the
+/// two-body example's) under the same name.
 void wamit_with(const std::filesystem::path& file, const char* fuzzed) {
-  const auto prefix = file.parent_path() / "wamit";
+  auto prefix = file;
+  prefix.replace_extension();
   for (const std::string extension : {".1", ".3", ".hst"}) {
-    const auto from = extension == fuzzed ? file : source / ("tests/fuzz/database/small" + extension);
-    std::filesystem::copy_file(from, prefix.string() + extension, std::filesystem::copy_options::overwrite_existing);
+    if (extension != fuzzed)
+      beside(file, {{"tests/fuzz/database/small" + extension, prefix.filename().string() + extension}});
   }
   (void)tdsim::read_wamit(prefix, meshes::Water{.depth = 320.0});
 }
 
 /// The model file beside the cylinder's substructure file, which it may name.
 void model_file(const std::filesystem::path& file) {
-  std::filesystem::copy_file(source / "examples/cylinder/substructure.yaml", file.parent_path() / "substructure.yaml",
-                             std::filesystem::copy_options::overwrite_existing);
+  beside(file, {{"examples/cylinder/substructure.yaml", "substructure.yaml"}});
   (void)tdsim::load_model_config(file);
-}
-
-/// The files a reader needs beside the fuzzed one, copied from the project: (source, name).
-void beside(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& files) {
-  for (const auto& [from, name] : files)
-    std::filesystem::copy_file(source / from, file.parent_path() / name,
-                               std::filesystem::copy_options::overwrite_existing);
 }
 
 /// The .tags of the corpus's .gdf (the mesh it tags, the same name beside it).
 void tags_file(const std::filesystem::path& file) {
   auto mesh = file;
   mesh.replace_extension(".gdf");
-  std::filesystem::copy_file(source / "tests/fuzz/corpus/gdf/seed.gdf", mesh,
-                             std::filesystem::copy_options::overwrite_existing);
+  beside(file, {{"tests/fuzz/corpus/gdf/seed.gdf", mesh.filename().string()}});
   (void)meshes::read_gdf(mesh);
 }
 

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 
 namespace bemgen::format {
 
@@ -166,11 +167,11 @@ WamitTables read_wamit_tables(const std::filesystem::path& prefix) {
   t.dot3 = with(prefix, ".3");
   t.hst = with(prefix, ".hst");
   for (const auto& p : {t.dot1, t.hst}) {
-    if (!std::filesystem::is_regular_file(p)) {
+    if (!meshes::is_file(p)) {
       throw meshes::IoError(fmt::format("the WAMIT file '{}' does not exist", p.string()));
     }
   }
-  t.has_excitation_file = std::filesystem::is_regular_file(t.dot3);
+  t.has_excitation_file = meshes::is_file(t.dot3);
   for (const auto& l : read_numbers(t.dot1, "PER I J A [B]", {4, 5})) {
     const double period = l.values[0];
     const int i = mode_index(l.values[1], t.dot1, l.number), j = mode_index(l.values[2], t.dot1, l.number);

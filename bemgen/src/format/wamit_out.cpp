@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 
 namespace bemgen::format {
 
@@ -173,7 +174,7 @@ void read_header_line(const Where& at, WamitOut& out) {
 }  // namespace
 
 WamitOut read_wamit_out(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) {
+  if (!meshes::path_exists(path)) {
     throw meshes::IoError(fmt::format("the WAMIT .out file '{}' does not exist", path.string()));
   }
   std::ifstream in(path);

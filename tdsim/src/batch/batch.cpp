@@ -22,6 +22,7 @@
 
 #include "meshes/atomic_file.hpp"
 #include "meshes/error.hpp"
+#include "meshes/files.hpp"
 #include "meshes/sha256.hpp"
 #include "tdsim/model_config.hpp"
 #include "tdsim/provenance.hpp"
@@ -143,7 +144,7 @@ Prepared prepare(const Case& c) {
                   {"model_file", c.model.string()},
                   {"overrides", fmt::format("{}", fmt::join(c.overrides, "; "))}};
   try {
-    if (!std::filesystem::is_regular_file(c.model))
+    if (!meshes::is_file(c.model))
       throw meshes::InputError(
           fmt::format("{}: model '{}' of model '{}' does not exist", c.where, c.model.string(), c.model_name));
     const ModelConfig config = load_model_config(c.model, c.overrides);
@@ -171,12 +172,12 @@ Prepared prepare(const Case& c) {
 /// The last success of a case whose inputs and outputs are as they were then.
 std::optional<CaseRecord> unchanged(const Study& study, const Case& c, const std::string& inputs_sha256) {
   const auto file = case_file(study, c, ".record.yaml");
-  if (inputs_sha256.empty() || !std::filesystem::is_regular_file(file)) return std::nullopt;
+  if (inputs_sha256.empty() || !meshes::is_file(file)) return std::nullopt;
   try {
     CaseRecord r = record_from_text(read_text(file));
     if (!r.ok || r.inputs_sha256 != inputs_sha256) return std::nullopt;
     for (const auto& [output, sha] : r.outputs)
-      if (!std::filesystem::is_regular_file(output) || meshes::sha256_file(output) != sha) return std::nullopt;
+      if (!meshes::is_file(output) || meshes::sha256_file(output) != sha) return std::nullopt;
     return r;
   } catch (const std::exception&) {
     return std::nullopt;  // an unreadable record: run the case again
