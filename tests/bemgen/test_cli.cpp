@@ -55,6 +55,9 @@ TEST_F(BemgenCli, MatricesBeyondTheAvailableMemoryAreRefusedWithTheNumbers) {
   // 15,000 panels of a 1 m sphere (a quarter of them solved) need ~2.6 GB a frequency; under a 1 GB
   // address-space limit (ulimit -v, which bemgen counts as the memory it may have) the case is refused
   // before any solve, saying how much it needs and how much there is, and writes nothing.
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory (terabytes of address space) cannot start under ulimit -v";
+#endif
   std::ofstream(dir_ / "fine.yaml") << "name: ball\nwater: {depth: inf}\ncomponents:\n  - name: ball\n"
                                        "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.02\n";
   ASSERT_EQ(run("meshes", fmt::format("build {} -o {}", at("fine.yaml"), at("fine.gdf"))).status, 0);
