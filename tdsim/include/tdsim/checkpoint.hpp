@@ -42,7 +42,9 @@ class CheckpointWriter {
   const std::string& bytes() const { return bytes_; }
 
  private:
-  void raw(const void* data, std::size_t size) { bytes_.append(static_cast<const char*>(data), size); }
+  void raw(const void* data, std::size_t size) {
+    if (size > 0) bytes_.append(static_cast<const char*>(data), size);  // an empty Eigen vector's data() is null
+  }
   void count(std::size_t n) {
     const auto v = static_cast<std::uint64_t>(n);
     raw(&v, sizeof v);
@@ -104,6 +106,7 @@ class CheckpointReader {
 
  private:
   void raw(void* data, std::size_t size) {
+    if (size == 0) return;  // an empty Eigen vector's data() is null, which memcpy may not take
     if (size > bytes_.size() - offset_) corrupt();
     std::memcpy(data, bytes_.data() + offset_, size);
     offset_ += size;
