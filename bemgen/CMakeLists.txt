@@ -7,7 +7,7 @@ target_link_libraries(wamit_format PUBLIC meshes PRIVATE project_options)
 # Library: the in-house low-order panel BIEM (Green functions, panel integrals, radiation and
 # diffraction solver, hydrostatics) and its CLI.
 find_package(OpenMP REQUIRED)
-add_library(bemgen src/case.cpp src/distribute.cpp src/finite_depth_green.cpp src/green_function.cpp src/hydrostatics.cpp
+add_library(bemgen src/case.cpp src/conditioning.cpp src/distribute.cpp src/finite_depth_green.cpp src/green_function.cpp src/hydrostatics.cpp
                    src/lid.cpp src/panel_integrals.cpp src/solver.cpp src/wave_table.cpp)
 target_include_directories(bemgen PUBLIC include)
 target_link_libraries(bemgen PUBLIC shapefn OpenMP::OpenMP_CXX PRIVATE project_options lapacke openblas CGAL::CGAL)

@@ -112,6 +112,7 @@ std::vector<char> pack(const std::vector<Outcome>& outcomes) {
     out.matrix(r.haskind);
     out.scalar(r.assembly_seconds);
     out.scalar(r.solve_seconds);
+    out.scalar(r.reciprocal_condition);
   }
   return out.take();
 }
@@ -135,6 +136,7 @@ std::vector<Outcome> unpack(const std::vector<char>& bytes) {
     r.haskind = in.matrix<Eigen::MatrixXcd>();
     r.assembly_seconds = in.scalar<double>();
     r.solve_seconds = in.scalar<double>();
+    r.reciprocal_condition = in.scalar<double>();
     outcomes.push_back(std::move(o));
   }
   return outcomes;

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "bemgen/case.hpp"
+#include "bemgen/conditioning.hpp"
 #include "bemgen/distribute.hpp"
 #include "bemgen/format/sidecar.hpp"
 #include "bemgen/format/wamit.hpp"
@@ -87,13 +88,57 @@ std::vector<Outcome> solve_share(const Solver& solver, const std::vector<Problem
     }
     if (!quiet) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      fmt::print(stderr, "bemgen: {}[{}/{}] {}  assembly {:.2f} s, solve {:.2f} s; elapsed {:.1f} s, ETA {:.0f} s\n",
-                 who, k + 1, share.size(), label(p), o.result.assembly_seconds, o.result.solve_seconds, elapsed,
-                 elapsed / double(k + 1) * double(share.size() - k - 1));
+      fmt::print(
+          stderr,
+          "bemgen: {}[{}/{}] {}  assembly {:.2f} s, solve {:.2f} s, condition {:.2g}; elapsed {:.1f} s, ETA {:.0f} s\n",
+          who, k + 1, share.size(), label(p), o.result.assembly_seconds, o.result.solve_seconds,
+          1.0 / o.result.reciprocal_condition, elapsed, elapsed / double(k + 1) * double(share.size() - k - 1));
     }
     outcomes.push_back(std::move(o));
   }
   return outcomes;
+}
+
+// The condition number of every solved problem, with a warning for each ill-conditioned one
+// (bemgen/conditioning.hpp); the limits ω = 0 and ∞ by κ > 10⁸ alone.
+std::vector<format::Sidecar::Conditioning> report_conditioning(const std::vector<Problem>& problems,
+                                                               const std::vector<Outcome>& outcomes, bool lid,
+                                                               bool quiet) {
+  std::vector<format::Sidecar::Conditioning> all;
+  std::vector<double> omegas, conditions;
+  std::vector<std::size_t> finite;  // into `all`
+  for (const auto& o : outcomes) {
+    if (!o.error.empty()) continue;
+    const auto& p = problems[o.index];
+    const double condition = 1.0 / o.result.reciprocal_condition;
+    all.push_back({p.omega, condition, p.kind != Problem::Kind::Finite && condition > kLargeCondition});
+    if (p.kind != Problem::Kind::Finite) continue;
+    finite.push_back(all.size() - 1);
+    omegas.push_back(p.omega);
+    conditions.push_back(condition);
+  }
+  std::vector<double> medians(all.size(), 0.0);
+  for (const auto& flagged : ill_conditioned(omegas, conditions)) {
+    all[finite[flagged.index]].ill_conditioned = true;
+    medians[finite[flagged.index]] = flagged.neighbour_median;
+  }
+  for (std::size_t k = 0; k < all.size() && !quiet; ++k) {
+    if (!all[k].ill_conditioned) continue;
+    const std::string at = std::isinf(all[k].omega) ? "omega = inf"
+                           : all[k].omega == 0.0    ? "omega = 0"
+                                                    : fmt::format("omega = {:.4g} rad/s", all[k].omega);
+    const std::string why =
+        medians[k] > 0.0 ? fmt::format("{:.3g}, {:.1f} times the median of the frequencies within {:.0f} %",
+                                       all[k].condition, all[k].condition / medians[k], 100.0 * kSpikeWindow)
+                         : fmt::format("{:.3g}: the results have lost half of their 16 digits", all[k].condition);
+    const std::string remedy =
+        lid ? "check the mesh there (panels much smaller than the wavelength 2πg/ω², none on top of another)"
+            : "it is likely an irregular frequency of the body's interior, where the results are wrong; "
+              "irregular_frequencies: lid removes them";
+    fmt::print(stderr, "bemgen: warning: {}: the system is ill-conditioned (condition number {}); {}\n", at, why,
+               remedy);
+  }
+  return all;
 }
 
 // Rank 0: every rank's outcomes in problem order; other ranks: empty. One process: its own.
@@ -170,6 +215,7 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
           {p.omega, (r.haskind - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff()});
     }
   }
+  const auto conditioning = report_conditioning(problems, outcomes, c.interior_lid, quiet);
   const Eigen::MatrixXd newman = newman_hydrostatics(full, db.density, db.gravity);
   db.stiffness = database_hydrostatics(full, whole, c.substructure);
   const Eigen::VectorXd f0 = static_buoyancy(full, whole, c.substructure);
@@ -180,10 +226,10 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
   outputs.write(with(".1"), [&](std::ostream& out) { format::write_wamit_1(out, db); });
   outputs.write(with(".3"), [&](std::ostream& out) { format::write_wamit_3(out, db); });
   outputs.write(with(".hst"), [&](std::ostream& out) { format::write_wamit_hst(out, db); });
-  outputs.write(with(".yaml"), [&](std::ostream& out) {
-    format::write_sidecar(out, sidecar(c, full, db.stiffness, newman, f0, mesh_summary, std::move(haskind),
-                                       solver.body().symmetry.name()));
-  });
+  format::Sidecar record =
+      sidecar(c, full, db.stiffness, newman, f0, mesh_summary, std::move(haskind), solver.body().symmetry.name());
+  record.condition_numbers = conditioning;
+  outputs.write(with(".yaml"), [&](std::ostream& out) { format::write_sidecar(out, record); });
   outputs.commit();
 
   if (json) {
@@ -195,6 +241,10 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
         .field("problems", static_cast<int>(problems.size()));
     j.key("failed").begin_array();
     for (const auto& f : failures) j.value(f);
+    j.end_array().key("ill_conditioned").begin_array();
+    for (const auto& k : conditioning) {
+      if (k.ill_conditioned) j.begin_object().field("omega", k.omega).field("condition", k.condition).end_object();
+    }
     j.end_array().field("output", c.output.string()).end_object();
     fmt::print("{}\n", j.str());
   } else if (!quiet) {

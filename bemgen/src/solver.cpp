@@ -6,6 +6,7 @@
 // LAPACKE's complex type is std::complex<double> in C++, layout-compatible with Eigen's.
 #define lapack_complex_float std::complex<float>
 #define lapack_complex_double std::complex<double>
+#include <cblas.h>
 #include <lapacke.h>
 #include <sys/mman.h>
 
@@ -330,25 +331,69 @@ std::vector<std::array<int, 2>> symmetry_classes(const meshes::SymmetryPlanes& p
   return classes;
 }
 
+// The solution of a dense system and the reciprocal of its 1-norm condition number (LAPACK's
+// estimate from the LU factors: O(n²), a few back-substitutions).
+struct Solved {
+  Eigen::MatrixXcd solution;
+  double reciprocal_condition = 0.0;
+};
+
 // Dense complex LU through LAPACK (OpenBLAS), one factorization for every right-hand side: in
 // single precision, at twice the speed, refined to the double-precision solution by iterating on
-// the double-precision residual (zcgesv; it falls back to a double LU should that not converge).
-// Overwrites `matrix` with its factors and returns the solution.
-Eigen::MatrixXcd factor_and_solve(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs) {
-  const Eigen::Index n = matrix.rows();
+// the double-precision residual, as zcgesv does (at most 30 corrections, until ‖r‖∞ ≤ ‖x‖∞ ‖A‖₁ ε √n
+// for every column); a double LU should that not converge. Overwrites `matrix` by the double factors
+// in that case only.
+Solved factor_and_solve(Eigen::MatrixXcd& matrix, const Eigen::MatrixXcd& rhs) {
+  using ComplexFloat = std::complex<float>;
+  const Eigen::Index n = matrix.rows(), columns = rhs.cols();
+  const auto lapack_n = static_cast<lapack_int>(n), lapack_columns = static_cast<lapack_int>(columns);
   std::vector<lapack_int> pivots(static_cast<std::size_t>(n));
-  const auto lapack_n = static_cast<lapack_int>(n);
-  Eigen::MatrixXcd solution(n, rhs.cols()), work(n, rhs.cols());
-  Eigen::Matrix<std::complex<float>, Eigen::Dynamic, Eigen::Dynamic> single(n, n + rhs.cols());
+  Eigen::VectorXd real_work(2 * n);
+  const double norm =
+      LAPACKE_zlange_work(LAPACK_COL_MAJOR, '1', lapack_n, lapack_n, matrix.data(), lapack_n, real_work.data());
+  Solved out;
+  Eigen::Matrix<ComplexFloat, Eigen::Dynamic, Eigen::Dynamic> single = matrix.cast<ComplexFloat>();
   prefer_huge_pages(single);
-  Eigen::VectorXd real_work(n);
-  lapack_int iterations = 0;
-  if (LAPACKE_zcgesv_work(LAPACK_COL_MAJOR, lapack_n, static_cast<lapack_int>(rhs.cols()), matrix.data(), lapack_n,
-                          pivots.data(), rhs.data(), lapack_n, solution.data(), lapack_n, work.data(), single.data(),
-                          real_work.data(), &iterations) != 0) {
+  if (LAPACKE_cgetrf_work(LAPACK_COL_MAJOR, lapack_n, lapack_n, single.data(), lapack_n, pivots.data()) == 0) {
+    Eigen::Matrix<ComplexFloat, Eigen::Dynamic, 1> float_work(2 * n);
+    Eigen::VectorXf float_real_work(2 * n);
+    float reciprocal = 0.0F;
+    LAPACKE_cgecon_work(LAPACK_COL_MAJOR, '1', lapack_n, single.data(), lapack_n, static_cast<float>(norm), &reciprocal,
+                        float_work.data(), float_real_work.data());
+    out.reciprocal_condition = reciprocal;
+    const auto single_solve = [&](const Eigen::MatrixXcd& b) {
+      Eigen::Matrix<ComplexFloat, Eigen::Dynamic, Eigen::Dynamic> x = b.cast<ComplexFloat>();
+      LAPACKE_cgetrs_work(LAPACK_COL_MAJOR, 'N', lapack_n, lapack_columns, single.data(), lapack_n, pivots.data(),
+                          x.data(), lapack_n);
+      return Eigen::MatrixXcd(x.cast<Complex>());
+    };
+    const double tolerance = norm * std::numeric_limits<double>::epsilon() * std::sqrt(double(n));
+    out.solution = single_solve(rhs);
+    Eigen::MatrixXcd residual(n, columns);
+    const Complex one(1.0), minus_one(-1.0);
+    for (int correction = 0; correction <= 30; ++correction) {
+      residual = rhs;
+      cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, lapack_n, lapack_columns, lapack_n, &minus_one,
+                  matrix.data(), lapack_n, out.solution.data(), lapack_n, &one, residual.data(), lapack_n);
+      bool converged = true;
+      for (Eigen::Index j = 0; j < columns && converged; ++j) {
+        converged = residual.col(j).cwiseAbs().maxCoeff() <= tolerance * out.solution.col(j).cwiseAbs().maxCoeff();
+      }
+      if (converged) return out;
+      if (correction < 30) out.solution += single_solve(residual);
+    }
+  }
+  // The single-precision LU failed or its refinement did not converge: a double LU.
+  if (LAPACKE_zgetrf_work(LAPACK_COL_MAJOR, lapack_n, lapack_n, matrix.data(), lapack_n, pivots.data()) != 0) {
     throw std::runtime_error("the influence matrix is singular");
   }
-  return solution;
+  Eigen::VectorXcd work(2 * n);
+  LAPACKE_zgecon_work(LAPACK_COL_MAJOR, '1', lapack_n, matrix.data(), lapack_n, norm, &out.reciprocal_condition,
+                      work.data(), real_work.data());
+  out.solution = rhs;
+  LAPACKE_zgetrs_work(LAPACK_COL_MAJOR, 'N', lapack_n, lapack_columns, matrix.data(), lapack_n, pivots.data(),
+                      out.solution.data(), lapack_n);
+  return out;
 }
 
 }  // namespace
@@ -499,6 +544,7 @@ FrequencyResult Solver::solve_in(const Problem& problem, const Water& water,
     result.excitation = forces.froude_krylov + forces.scattering;
     result.haskind = forces.haskind;
   }
+  result.reciprocal_condition = forces.reciprocal_condition;
   result.assembly_seconds = std::chrono::duration<double>(assembled - started).count();
   result.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - assembled).count();
   return result;
@@ -558,7 +604,9 @@ Solver::Forces Solver::solve_symmetry_classes(const Problem& problem, Influence&
       rhs.col(k).head(body_count) = body_.mode_normals.col(members[k]).cast<Complex>();
     }
     rhs.topRightCorner(body_count, headings) = -incident_normal_c / order;  // this class's part of −∂φ_I/∂n
-    rhs = factor_and_solve(D, rhs);
+    Solved solved = factor_and_solve(D, rhs);
+    forces.reciprocal_condition = std::min(forces.reciprocal_condition, solved.reciprocal_condition);
+    rhs = std::move(solved.solution);
     const Eigen::MatrixXcd phi = S.topRows(body_count) * rhs;  // on the body panels
     // ∬ over the whole body = |G| × the stored panels for functions of the same class.
     for (Eigen::Index k = 0; k < m; ++k) {

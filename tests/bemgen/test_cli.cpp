@@ -84,6 +84,37 @@ TEST_F(BemgenCli, AcceptsTheInteriorLid) {
   EXPECT_NE(text.find("irregular_frequencies: lid"), std::string::npos) << text;
 }
 
+TEST_F(BemgenCli, AnIllConditionedFrequencyIsReportedAndTheOthersAreWritten) {
+  // examples/cylinder without its lid through the first irregular frequency (4.90 rad/s): one
+  // warning naming that frequency and the remedy, every frequency written, exit 0; the sidecar
+  // records every problem's condition number and the flag.
+  std::filesystem::create_directories(dir_ / "out");
+  const auto substructure = test::source_dir() / "examples/cylinder/substructure.yaml";
+  ASSERT_EQ(run("meshes", fmt::format("build {} -o {}", substructure.string(), at("cylinder.gdf"))).status, 0);
+  std::ofstream(dir_ / "cylinder.yaml") << "substructure: " << substructure.string()
+                                        << "\nmesh: cylinder.gdf\nfrequencies: {omega: {start: 4.6, stop: 5.2, "
+                                           "step: 0.1}}\nheadings_deg: [0]\nirregular_frequencies: none\n"
+                                           "output: out/cylinder\n";
+  const auto r = run("bemgen", at("cylinder.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: omega = 4.9 rad/s: the system is ill-conditioned (condition number"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("irregular_frequencies: lid removes them"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning", r.err.find("warning") + 1), std::string::npos) << r.err;  // one only
+  EXPECT_NE(r.out.find("\"ill_conditioned\": [{\"omega\": 4.9"), std::string::npos) << r.out;
+  std::ifstream sidecar(dir_ / "out/cylinder.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(sidecar)), {});
+  EXPECT_NE(yaml.find("{omega: 4.9, condition: "), std::string::npos) << yaml;
+  std::size_t records = 0, flagged = 0;
+  for (std::size_t at = yaml.find("condition: "); at != std::string::npos; at = yaml.find("condition: ", at + 1)) {
+    ++records;
+    flagged += yaml.compare(yaml.find("ill_conditioned: ", at) + 17, 4, "true") == 0;
+  }
+  EXPECT_EQ(records, 9u);  // ω = 0, ∞ and 7 frequencies
+  EXPECT_EQ(flagged, 1u);
+}
+
 TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
   std::filesystem::create_directories(dir_ / "out");
   std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 5}\ncomponents:\n  - name: ball\n"

@@ -63,6 +63,7 @@ TEST(Distribute, OutcomesSurvivePackingBitForBit) {
   sent[0].result.haskind = Eigen::MatrixXcd::Random(7, 2);
   sent[0].result.assembly_seconds = 1.25;
   sent[0].result.solve_seconds = 1.0 / 3.0;
+  sent[0].result.reciprocal_condition = 1.0 / 7.0;
   sent[1].index = 1;
   sent[1].result.problem = {Problem::Kind::Infinite, std::numeric_limits<double>::infinity(), {}};
   sent[1].result.added_mass = Eigen::MatrixXd::Random(7, 7);
@@ -90,6 +91,7 @@ TEST(Distribute, OutcomesSurvivePackingBitForBit) {
     expect_same_bits(b.haskind, a.haskind);
     EXPECT_TRUE(same_bits(b.assembly_seconds, a.assembly_seconds));
     EXPECT_TRUE(same_bits(b.solve_seconds, a.solve_seconds));
+    EXPECT_TRUE(same_bits(b.reciprocal_condition, a.reciprocal_condition));
   }
   EXPECT_TRUE(unpack({}).empty());
 }

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <numbers>
 
+#include "bemgen/conditioning.hpp"
 #include "bemgen/lid.hpp"
 #include "bemgen/solver.hpp"
 #include "helpers.hpp"
@@ -239,6 +240,49 @@ TEST_F(TruncatedCylinder, TheLidRemovesTheSpikeAtTheFirstIrregularFrequency) {
   // Outside the spike both agree.
   EXPECT_NEAR(a_lid.front(), a_plain.front(), 0.01 * a_plain.front());
   EXPECT_NEAR(a_lid.back(), a_plain.back(), 0.01 * a_plain.back());
+}
+
+// bemgen's report of ill-conditioned systems (bemgen/conditioning.hpp) on a sweep of ω = 4.0 …
+// 6.5 rad/s by 0.1: without the lid it flags the one frequency nearest the first irregular one of
+// the closed form (John 1950: the interior Dirichlet eigenvalue K = j₀,₁ coth j₀,₁ for a = T, ω =
+// 4.896 rad/s; heave sees the axisymmetric interior modes only, the next, m = 0 n = 2, is at 7.4
+// rad/s), where κ₁ rises more than tenfold; with the lid κ₁ grows smoothly and none is flagged.
+TEST_F(TruncatedCylinder, IllConditionedSystemsAreReportedAtTheIrregularFrequency) {
+  std::vector<double> omegas, plain, lid;
+  for (int k = 0; k <= 25; ++k) {
+    bemgen::Problem p;
+    p.omega = 4.0 + 0.1 * k;
+    omegas.push_back(p.omega);
+    plain.push_back(1.0 / plain_->solve(p).reciprocal_condition);
+    lid.push_back(1.0 / lid_->solve(p).reciprocal_condition);
+  }
+  const auto flagged = bemgen::ill_conditioned(omegas, plain);
+  ASSERT_EQ(flagged.size(), 1u);
+  const double irregular = std::sqrt(kFirstIrregularK * substructure_->water.gravity);
+  EXPECT_NEAR(omegas[flagged[0].index], irregular, 0.05);
+  EXPECT_GT(plain[flagged[0].index], 10.0 * plain.front());
+  EXPECT_GT(flagged[0].neighbour_median, 0.0);
+  EXPECT_TRUE(bemgen::ill_conditioned(omegas, lid).empty());
+}
+
+TEST(Conditioning, SpikesAndHugeConditionNumbersAreFlaggedTheSmoothGrowthIsNot) {
+  // Synthetic curves through the two rules: a smooth rise 10 → 600 (the lid's), one spike of 4×
+  // the median of its neighbours, and κ = 10⁹ at a single frequency without neighbours.
+  std::vector<double> omegas, smooth;
+  for (int k = 0; k < 60; ++k) {
+    omegas.push_back(0.2 * (k + 1));
+    smooth.push_back(10.0 * std::exp(0.07 * k));
+  }
+  EXPECT_TRUE(bemgen::ill_conditioned(omegas, smooth).empty());
+  auto spiky = smooth;
+  spiky[30] *= 4.0;
+  const auto flagged = bemgen::ill_conditioned(omegas, spiky);
+  ASSERT_EQ(flagged.size(), 1u);
+  EXPECT_EQ(flagged[0].index, 30u);
+  const std::vector<double> one{1.0}, huge{1e9};
+  ASSERT_EQ(bemgen::ill_conditioned(one, huge).size(), 1u);
+  EXPECT_EQ(bemgen::ill_conditioned(one, huge)[0].neighbour_median, 0.0);
+  EXPECT_TRUE(bemgen::ill_conditioned(one, one).empty());
 }
 
 // In water of depth 5 T the interior problem is the same (it does not see the seabed), and so is

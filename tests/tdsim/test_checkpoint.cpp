@@ -28,29 +28,25 @@ namespace {
 
 struct Interrupted {};
 
-/// examples/nrel5mw/turbine.yaml with dynamic stall, and dynamic inflow when `inflow`, in `dir`.
-std::filesystem::path unsteady_turbine(const std::filesystem::path& dir, bool inflow) {
+/// examples/nrel5mw/turbine.yaml with dynamic inflow and stall, in `dir`.
+std::filesystem::path unsteady_turbine(const std::filesystem::path& dir) {
   std::ifstream in(test::source_dir() / "examples/nrel5mw/turbine.yaml");
   const std::string text(std::istreambuf_iterator<char>(in), {});
   const auto path = dir / "turbine.yaml";
   std::ofstream(path) << test::replaced(text, "aerodynamics: {tower_potential: true, tolerance: 1e-6}",
-                                        fmt::format("aerodynamics: {{tower_potential: true, tolerance: 1e-6, "
-                                                    "dynamic_inflow: {}, dynamic_stall: true}}",
-                                                    inflow));
+                                        "aerodynamics: {tower_potential: true, tolerance: 1e-6, "
+                                        "dynamic_inflow: true, dynamic_stall: true}");
   return path;
 }
 
 /// examples/oc3/fowt.yaml (22 DOFs, catenary, Kaimal wind, JONSWAP waves) for `duration` s with the
-/// convolution's history, dynamic stall and `integrator`; with rk4 at a 2.5 ms step dynamic inflow
-/// too (the elastic floating rotor with dynamic inflow runs away in its first second at 5 and
-/// 12.5 ms, and with abm4 or trapezoidal: issue #16's note).
+/// convolution's history, dynamic inflow and stall, and `integrator`.
 std::vector<std::string> fowt_overrides(const std::filesystem::path& dir, const std::string& integrator,
                                         double duration) {
-  const bool inflow = integrator == "rk4";
-  const double dt = integrator == "rk4" ? 0.0025 : integrator == "abm4" ? 0.005 : 0.0125;
+  const double dt = integrator == "abm4" ? 0.005 : 0.0125;
   return {"hydro.database=" + (test::shared_data() / "oc3/Spar").string(),
           "hydro.radiation=convolution",
-          "turbine.file=" + unsteady_turbine(dir, inflow).string(),
+          "turbine.file=" + unsteady_turbine(dir).string(),
           "wind={type: kaimal, speed: 11.0, class: B, grid: [11, 11], width: 160, height: 160, time_step: 0.05, "
           "seed: 3}",
           fmt::format("simulation={{duration: {}, dt: {}, integrator: {}, ramp: 1, discard: 0.5}}", duration, dt,

@@ -339,6 +339,42 @@ TEST(Turbine, DynamicInflowLagsTheInductionAfterAWindStep) {
   EXPECT_NEAR(late_dynamic, late_quasi, 0.01 * late_quasi);
 }
 
+TEST(Turbine, DynamicInflowOnTheElasticFloatingRotorConvergesWithTheStep) {
+  // The elastic OC3 FOWT (examples/oc3/fowt.yaml, 22 DOFs) in class-B turbulence with Øye's dynamic
+  // inflow: the stages between two updates hold the wake's induced velocity W, so a flapping tip sees
+  // V_x + W. Holding the factor a = −W/V_x instead multiplied W by V_x,stage/V_x,update and blew the
+  // rotor apart within 0.25 s at a 12.5 ms step (issue #16's note). Now 12.5 ms agrees with 2.5 ms
+  // to 2 % of each channel's range over the first 2 s.
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto dir = test::scratch_dir("turbine-inflow-fowt");
+  const auto turbine = turbine_with(dir, "dynamic_inflow: true, dynamic_stall: true");
+  std::vector<tdsim::RunResult> runs;
+  for (const double dt : {0.0125, 0.0025}) {
+    const tdsim::System system(tdsim::load_model_config(
+        test::source_dir() / "examples/oc3/fowt.yaml",
+        {"hydro.database=" + (test::shared_data() / "oc3/Spar").string(), "turbine.file=" + turbine.string(),
+         "wind={type: kaimal, speed: 11.0, class: B, grid: [11, 11], width: 160, height: 160, time_step: 0.05, "
+         "seed: 3, duration: 20}",
+         "waves={type: still}",
+         fmt::format("simulation={{duration: 2, dt: {}, integrator: rk4, ramp: 1, discard: 0}}", dt),
+         "output={file: " + (dir / "fowt.out").string() + ", dt: 0.025}"}));
+    runs.push_back(tdsim::simulate(system, system.initial_state(), tdsim::run_options(system)));
+  }
+  ASSERT_EQ(runs[0].rows.size(), runs[1].rows.size());
+  for (const std::string name : {"RotSpeed", "GenPwr", "OoPDefl1", "IPDefl1", "RtAeroFxh", "RtAeroMxh", "TTDspFA"}) {
+    std::size_t channel = 0;
+    while (channel < runs[1].channels.size() && runs[1].channels[channel].name != name) ++channel;
+    ASSERT_LT(channel, runs[1].channels.size()) << name;
+    double low = INFINITY, high = -INFINITY, difference = 0.0;
+    for (std::size_t r = 0; r < runs[1].rows.size(); ++r) {
+      low = std::min(low, runs[1].rows[r][channel]);
+      high = std::max(high, runs[1].rows[r][channel]);
+      difference = std::max(difference, std::abs(runs[0].rows[r][channel] - runs[1].rows[r][channel]));
+    }
+    EXPECT_LT(difference, 0.02 * (high - low)) << name;
+  }
+}
+
 TEST(Turbine, DynamicStallKeepsTheSteadyOperatingPoint) {
   // Øye's dynamic stall (Hansen, Gaunaa & Madsen 2004) in steady wind at 8 and 16 m/s on the held
   // base: the blades' angles of attack hardly change (tilt, tower), so the lagged separation stays at

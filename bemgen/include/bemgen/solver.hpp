@@ -80,6 +80,9 @@ struct FrequencyResult {
   Eigen::MatrixXcd froude_krylov, scattering;          ///< its two parts
   Eigen::MatrixXcd haskind;                            ///< the exciting force by the Haskind relation (a check)
   double assembly_seconds = 0.0, solve_seconds = 0.0;  ///< influence matrices; LU, back-substitution, forces
+  /// 1/κ₁ of the worst-conditioned symmetry class's system (LAPACK's estimate from its LU): near 0 at
+  /// an irregular frequency without the lid, where the results lose their digits.
+  double reciprocal_condition = 1.0;
 };
 
 class Solver {
@@ -115,6 +118,7 @@ class Solver {
   /// −ρ ∬ φ_j (U_i·n) dS (modes × modes) and the parts of the exciting force (modes × headings).
   struct Forces {
     Eigen::MatrixXcd radiation, scattering, froude_krylov, haskind;
+    double reciprocal_condition = 1.0;  ///< the smallest of the symmetry classes' systems'
   };
   template <typename Water>
   FrequencyResult solve_in(const Problem& problem, const Water& water,

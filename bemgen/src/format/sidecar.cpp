@@ -68,6 +68,13 @@ void write_sidecar(std::ostream& stream, const Sidecar& s) {
         << "max_relative_difference" << YAML::Value << h.max_relative_difference << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  out << YAML::Key << "condition_numbers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : s.condition_numbers) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "omega" << YAML::Value << c.omega << YAML::Key << "condition"
+        << YAML::Value << c.condition << YAML::Key << "ill_conditioned" << YAML::Value << c.ill_conditioned
+        << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
   out << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "file" << YAML::Value
       << s.mesh.file << YAML::Key << "panels" << YAML::Value << s.mesh.panels << YAML::Key << "stored_panels"
       << YAML::Value << s.mesh.stored_panels << YAML::Key << "symmetry" << YAML::Value << s.mesh.symmetry

@@ -267,7 +267,12 @@ Turbine::Aero Turbine::aerodynamics(const Context& c, const Held& held, Solve so
           .skew_angle = a.skew,
           .cos_skew_azimuth = cos_skew_azimuth};
       aero::ElementSolution e;
-      if (solve == Solve::Held) {
+      if (solve == Solve::Held && dynamic_inflow) {
+        // The wake's induced velocity W is what the filter holds between updates, not a = −W/V_x: a
+        // stage whose V_x differs from the update's (a flapping tip) sees V_x + W, not V_x (1 − a).
+        const auto factors = aero::induction_factors(inflow, held.inflow[i].induced);
+        e = bem_.solve_with_induction(k, inflow, factors.axial, factors.tangential, held.warm[i]);
+      } else if (solve == Solve::Held) {
         e = bem_.solve_with_induction(k, inflow, held.axial[i], held.tangential[i], held.warm[i]);
       } else if (solve == Solve::Full) {
         aero::WarmStart warm = held.warm[i];

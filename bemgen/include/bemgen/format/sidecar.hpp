@@ -29,6 +29,12 @@ struct Sidecar {
   struct HaskindCheck {
     double omega, max_relative_difference;
   };
+  /// Per problem: ω (0 and inf for the limits), the condition number κ₁ of its system and whether
+  /// bemgen reported it ill-conditioned (bemgen/conditioning.hpp).
+  struct Conditioning {
+    double omega, condition;
+    bool ill_conditioned;
+  };
   struct Mesh {
     std::string file, symmetry;
     int panels = 0, stored_panels = 0;
@@ -50,6 +56,7 @@ struct Sidecar {
   Eigen::MatrixXd hydrostatics;         ///< what the .hst holds: exact for joint modes
   Eigen::MatrixXd hydrostatics_newman;  ///< Newman's formula for every mode
   std::vector<HaskindCheck> haskind_vs_direct;
+  std::vector<Conditioning> condition_numbers;
   Mesh mesh;
   SolverSettings solver;
 
