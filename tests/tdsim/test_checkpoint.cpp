@@ -150,6 +150,39 @@ TEST(Checkpoint, ResumedLumpedMooringRunIsBitIdentical) {
   expect_identical(whole, interrupted_and_resumed(system, options, dir / "moored.checkpoint", every, crash));
 }
 
+TEST(Checkpoint, ResumedRunOnADisconLibraryIsBitIdentical) {
+  // The FOWT on the test's DISCON library (the NREL 5 MW baseline in C, with OpenFAST's pack and
+  // unpack calls: avrSWAP(1) = −8 and −9 with the file in accINFILE) instead of the built-in
+  // controller: interrupted, then resumed by a new System (a fresh copy of the library, as a new
+  // process would load it), every row bit-identical to the uninterrupted run's.
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const unsigned seed = std::random_device{}();
+  SCOPED_TRACE(fmt::format("random seed {}", seed));
+  std::mt19937 random(seed);
+  const auto dir = test::scratch_dir("checkpoint-discon");
+  auto overrides = fowt_overrides(dir, "rk4", 2.5);
+  overrides.push_back(fmt::format("turbine.controller={{discon: {}}}", DISCON_BASELINE_LIBRARY));
+  const auto config = tdsim::load_model_config(test::source_dir() / "examples/oc3/fowt.yaml", overrides);
+  const tdsim::System uninterrupted(config);
+  auto options = tdsim::run_options(uninterrupted);
+  const auto whole = tdsim::simulate(uninterrupted, uninterrupted.initial_state(), options);
+  const auto [every, crash] = random_interruption(whole.steps, random);
+  SCOPED_TRACE(fmt::format("a checkpoint every {} steps, interrupted at {} %", every, crash));
+  options.checkpoint_every = double(every) * options.dt;
+  options.checkpoint = dir / "discon.checkpoint";
+  options.fingerprint = "the test's inputs";
+  options.progress = [crash = crash](int percent, double, double) {
+    if (percent == crash) throw Interrupted{};
+  };
+  const tdsim::System crashed(config);
+  EXPECT_THROW(tdsim::simulate(crashed, crashed.initial_state(), options), Interrupted);
+  ASSERT_TRUE(std::filesystem::is_regular_file(options.checkpoint));
+  options.progress = nullptr;
+  options.resume = true;
+  const tdsim::System resumed(config);
+  expect_identical(whole, tdsim::simulate(resumed, tdsim::State{}, options));
+}
+
 TEST(Checkpoint, RefusalsAreOneSentence) {
   if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
   const auto dir = test::scratch_dir("checkpoint-refusals");
@@ -163,16 +196,23 @@ TEST(Checkpoint, RefusalsAreOneSentence) {
     return std::string("no error");
   };
   {
-    // A DISCON library keeps its state to itself: refused before the first step.
+    // A DISCON library without OpenFAST's pack call writes nothing when asked: refused before the
+    // first step (after the library's first call, in the initial state), leaving no checkpoint.
     auto with_discon = overrides;
-    with_discon.push_back(fmt::format("turbine.controller={{discon: {}}}", DISCON_BASELINE_LIBRARY));
+    with_discon.push_back(fmt::format("turbine.controller={{discon: {}}}", DISCON_NOCHECKPOINT_LIBRARY));
     const tdsim::System system(tdsim::load_model_config(test::source_dir() / "examples/oc3/fowt.yaml", with_discon));
     auto options = tdsim::run_options(system);
     options.checkpoint_every = 0.5;
     options.checkpoint = dir / "discon.checkpoint";
-    const auto m = message([&] { tdsim::simulate(system, system.initial_state(), options); });
-    EXPECT_NE(m.find("cannot be checkpointed"), std::string::npos) << m;
-    EXPECT_NE(m.find(DISCON_BASELINE_LIBRARY), std::string::npos) << m;
+    std::string m = "no error";
+    try {
+      tdsim::simulate(system, system.initial_state(), options);
+    } catch (const meshes::Error& e) {
+      m = e.what();
+    }
+    EXPECT_NE(m.find("wrote nothing when asked for its state at t = 0 s"), std::string::npos) << m;
+    EXPECT_NE(m.find("it does not support checkpoints; run without --checkpoint-every"), std::string::npos) << m;
+    EXPECT_NE(m.find(DISCON_NOCHECKPOINT_LIBRARY), std::string::npos) << m;
     EXPECT_FALSE(std::filesystem::exists(options.checkpoint));
   }
   const tdsim::System system(tdsim::load_model_config(test::source_dir() / "examples/oc3/fowt.yaml", overrides));

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "meshes/error.hpp"
+#include "tdsim/checkpoint.hpp"
 #include "tdsim/control/baseline_controller.hpp"
 #include "tdsim/control/discon_controller.hpp"
 
@@ -445,6 +446,61 @@ TEST(DisconController, CannotBeRewound) {
                               {"cannot be rewound", "10 calls", "11"});
   std::any fresh = discon.initial_state();
   EXPECT_THROW(discon.step(inputs(0.0, sample_time, 100.0, last), fresh), meshes::Error);
+}
+
+TEST(DisconController, CheckpointCarriesTheLibrarysStateToANewInstance) {
+  // OpenFAST's pack and unpack calls (avrSWAP(1) = −8, −9): controller a runs 20 s of the speed
+  // history (regions 1 to 3) with the OC3-Hywind gains, is saved, and b — a fresh copy of the library
+  // that has made its own first call at t = 0 — is loaded from it; through the next 30 s both give
+  // the same demands bit for bit, and the avrSWAP after every call is the same. Without the load, b
+  // differs. A library without the calls is refused, and so is a state that is not the current one.
+  const std::string infile = oc3_input_file();
+  const DisconController a(baseline_settings(infile)), b(baseline_settings(infile)),
+      unloaded(baseline_settings(infile));
+  std::any sa = a.initial_state(), sb = b.initial_state(), su = unloaded.initial_state();
+  ControllerDemand last;
+  Noise noise;
+  const int split = 16000;  // 20 s
+  for (int n = 0; n < split; ++n) {
+    const double t = n * sample_time;
+    last = a.step(inputs(t, sample_time, speed_history(t, noise.next()), last), sa);
+  }
+  tdsim::CheckpointWriter out;
+  a.save_state(sa, out);
+  const ControllerInputs first = inputs(0.0, sample_time, 60.0, ControllerDemand{});
+  b.step(first, sb);  // as the System's initial state calls it
+  unloaded.step(first, su);
+  tdsim::CheckpointReader in(out.bytes(), "the test's checkpoint");
+  sb = b.initial_state();
+  b.load_state(in, sb);
+  EXPECT_TRUE(in.at_end());
+  bool unloaded_differs = false;
+  for (int n = split; n < split + 24000; ++n) {
+    const double t = n * sample_time;
+    const ControllerInputs in_n = inputs(t, sample_time, speed_history(t, noise.next()), last);
+    const auto da = a.step(in_n, sa);
+    const auto db = b.step(in_n, sb);
+    const auto du = unloaded.step(in_n, su);
+    ASSERT_EQ(db.generator_torque, da.generator_torque) << "t = " << t;
+    ASSERT_EQ(db.blade_pitch, da.blade_pitch) << "t = " << t;
+    ASSERT_TRUE(b.swap() == a.swap()) << "t = " << t;
+    unloaded_differs = unloaded_differs || du.generator_torque != da.generator_torque;
+    last = da;
+  }
+  EXPECT_TRUE(unloaded_differs);
+  // A copy of an old state cannot be saved; a library without the calls writes nothing.
+  std::any old = sa;
+  a.step(inputs((split + 24000) * sample_time, sample_time, 120.0, last), sa);
+  tdsim::CheckpointWriter ignored;
+  expect_error<meshes::Error>([&] { a.save_state(old, ignored); }, {"only its current state can be checkpointed"});
+  auto settings = baseline_settings(infile);
+  settings.library = DISCON_NOCHECKPOINT_LIBRARY;
+  const DisconController without(settings);
+  std::any sw = without.initial_state();
+  without.step(first, sw);
+  expect_error<meshes::InputError>([&] { without.save_state(sw, ignored); },
+                                   {DISCON_NOCHECKPOINT_LIBRARY, "wrote nothing when asked for its state at t = 0 s",
+                                    "it does not support checkpoints"});
 }
 
 TEST(DisconController, TwoInstancesDoNotShareState) {

@@ -15,10 +15,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <system_error>
 #include <utility>
 
 #include "meshes/error.hpp"
+#include "tdsim/checkpoint.hpp"
 
 namespace tdsim {
 
@@ -43,16 +45,23 @@ std::string last_dl_error(const char* fallback) {
   return e != nullptr ? std::string(e) : std::string(fallback);
 }
 
-/// A copy of `source` in the temporary directory, of the same extension (mkstemps: a new name that
-/// exists nowhere else, so dlopen can never take it for a library already loaded).
-std::string private_copy_of(const std::string& source) {
-  const std::string extension = std::filesystem::path(source).extension().string();
-  std::string name = (std::filesystem::temp_directory_path() / ("tdsim-discon-XXXXXX" + extension)).string();
-  const int fd = mkstemps(name.data(), static_cast<int>(extension.size()));
+/// A new empty file in the temporary directory named tdsim-discon-XXXXXX`suffix` (mkstemps: a name
+/// that exists nowhere else); IoError saying `what` it was for when it cannot be made.
+std::string new_temporary_file(const std::string& suffix, const std::string& library, const std::string& what) {
+  std::string name = (std::filesystem::temp_directory_path() / ("tdsim-discon-XXXXXX" + suffix)).string();
+  const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
   if (fd < 0)
-    throw meshes::IoError(fmt::format("DISCON library '{}': cannot create its private copy '{}': {}", source, name,
-                                      std::strerror(errno)));
+    throw meshes::IoError(
+        fmt::format("DISCON library '{}': cannot create {} '{}': {}", library, what, name, std::strerror(errno)));
   ::close(fd);
+  return name;
+}
+
+/// A copy of `source` in the temporary directory, of the same extension (a new name, so dlopen can
+/// never take it for a library already loaded).
+std::string private_copy_of(const std::string& source) {
+  const std::string name =
+      new_temporary_file(std::filesystem::path(source).extension().string(), source, "its private copy");
   std::error_code error;
   std::filesystem::copy_file(source, name, std::filesystem::copy_options::overwrite_existing, error);
   if (error) {
@@ -175,11 +184,89 @@ void DisconController::call_library(double time) const {
   }
 }
 
-void DisconController::save_state(const std::any&, CheckpointWriter&) const {
-  throw meshes::InputError(fmt::format(
-      "DISCON library '{}': a run with it cannot be checkpointed, the library keeps its state to itself (tdsim does "
-      "not make the Bladed interface's pack and unpack calls, avrSWAP(1) = -8 and -9); run without --checkpoint-every",
-      settings_.library));
+void DisconController::call_with_file(int status, const std::string& file) const {
+  Library& lib = *library_;
+  const std::vector<float> swap = lib.swap;
+  const std::vector<char> input_file = lib.input_file;
+  const auto restore = [&] {
+    lib.swap = swap;
+    lib.input_file = input_file;
+  };
+  lib.input_file.assign(file.begin(), file.end());
+  lib.input_file.resize(lib.input_file.size() + 64, '\0');
+  record(lib.swap, 1) = static_cast<float>(status);
+  record(lib.swap, 50) = static_cast<float>(file.size() + 1);
+  try {
+    call_library(static_cast<double>(record(lib.swap, 2)));
+  } catch (...) {
+    restore();
+    throw;
+  }
+  restore();
+}
+
+void DisconController::save_state(const std::any& state, CheckpointWriter& out) const {
+  const auto& s = std::any_cast<const State&>(state);
+  Library& lib = *library_;
+  if (s.calls != lib.calls || lib.finished)
+    throw meshes::Error(
+        fmt::format("DISCON controller '{}': only its current state can be checkpointed (the state "
+                    "given has seen {} calls, the library {})",
+                    settings_.name, s.calls, lib.calls));
+  out(s, lib.swap, lib.generator_contactor, lib.brake_status, lib.last_pitch_demand);
+  std::string packed;  // the library's own state; none before its first call
+  if (lib.calls > 0) {
+    const std::string file = new_temporary_file(".dll.chkp", settings_.library, "its checkpoint file");
+    const auto remove = [&] {
+      std::error_code ignored;
+      std::filesystem::remove(file, ignored);
+    };
+    try {
+      call_with_file(-8, file);
+      std::ifstream in(file, std::ios::binary);
+      packed.assign(std::istreambuf_iterator<char>(in), {});
+    } catch (...) {
+      remove();
+      throw;
+    }
+    remove();
+    if (packed.empty())
+      throw meshes::InputError(fmt::format(
+          "DISCON library '{}' wrote nothing when asked for its state at t = {:g} s (avrSWAP(1) = -8, the file in "
+          "accINFILE, as OpenFAST's checkpoints ask): it does not support checkpoints; run without "
+          "--checkpoint-every",
+          settings_.library, s.last_call_time));
+  }
+  out(packed);
+}
+
+void DisconController::load_state(CheckpointReader& in, std::any& state) const {
+  auto& s = std::any_cast<State&>(state);
+  Library& lib = *library_;
+  if (lib.finished)
+    throw meshes::Error(
+        fmt::format("DISCON controller '{}': a checkpoint cannot be loaded after the final call", settings_.name));
+  std::string packed;
+  in(s, lib.swap, lib.generator_contactor, lib.brake_status, lib.last_pitch_demand, packed);
+  if (lib.swap.size() != static_cast<std::size_t>(swap_size) || (s.calls > 0) == packed.empty()) in.corrupt();
+  if (s.calls == 0) {  // written before the first call: the library must not have had one either
+    if (lib.calls > 0) in.corrupt();
+    return;
+  }
+  const std::string file = new_temporary_file(".dll.chkp", settings_.library, "its checkpoint file");
+  const auto remove = [&] {
+    std::error_code ignored;
+    std::filesystem::remove(file, ignored);
+  };
+  try {
+    std::ofstream(file, std::ios::binary) << packed;
+    call_with_file(-9, file);
+  } catch (...) {
+    remove();
+    throw;
+  }
+  remove();
+  lib.calls = s.calls;
 }
 
 ControllerDemand DisconController::step(const ControllerInputs& in, std::any& state) const {

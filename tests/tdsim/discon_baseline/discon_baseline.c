@@ -30,6 +30,13 @@
  *   sample_time <s>               the controller's period (DT)
  *   fail <message>                makes the first call fail (aviFAIL = -1) with that message
  * An unknown key or an unreadable file fails the first call too.
+ *
+ * Checkpoints, as OpenFAST's reg-test DISCON.f90 and its FAST_CreateCheckpoint_T /
+ * FAST_RestoreFromCheckpoint_T do them (an extension of the Bladed interface): record 1 = -8 packs
+ * the whole state (the SAVEd variables and the INFILE's parameters) into the file named by
+ * accINFILE, record 1 = -9 unpacks it from there; neither computes a control step. Built with
+ * NO_CHECKPOINT (the test library discon_nocheckpoint), both calls do nothing, as in a controller
+ * without the extension.
  */
 #include <float.h>
 #include <math.h>
@@ -125,6 +132,48 @@ EXPORT void DISCON(float* avrSWAP, int* aviFAIL, const char* accINFILE, char* av
   BlPitch[1] = avrSWAP[32];
   BlPitch[2] = avrSWAP[33];
   *aviFAIL = 0;
+
+#ifndef NO_CHECKPOINT
+  if (iStatus == -8 || iStatus == -9) {
+    FILE* f = fopen(accINFILE, iStatus == -8 ? "wb" : "rb");
+    int done = 0;
+    if (f != NULL) {
+      /* Every variable a later call reads, in one order for both directions. */
+      struct {
+        void* data;
+        size_t size;
+      } fields[] = {{&GenSpeedF, sizeof GenSpeedF},
+                    {&IntSpdErr, sizeof IntSpdErr},
+                    {&LastGenTrq, sizeof LastGenTrq},
+                    {&LastTime, sizeof LastTime},
+                    {PitCom, sizeof PitCom},
+                    {&VS_SySp, sizeof VS_SySp},
+                    {&VS_Slope15, sizeof VS_Slope15},
+                    {&VS_Slope25, sizeof VS_Slope25},
+                    {&VS_TrGnSp, sizeof VS_TrGnSp},
+                    {&Initialised, sizeof Initialised},
+                    {&DT, sizeof DT},
+                    {&PC_KP, sizeof PC_KP},
+                    {&PC_KI, sizeof PC_KI},
+                    {&ConstantTorqueRgn3, sizeof ConstantTorqueRgn3}};
+      size_t i;
+      done = 1;
+      for (i = 0; i < sizeof fields / sizeof fields[0]; ++i) {
+        const size_t n =
+            iStatus == -8 ? fwrite(fields[i].data, fields[i].size, 1, f) : fread(fields[i].data, fields[i].size, 1, f);
+        done = done && n == 1;
+      }
+      done = (fclose(f) == 0) && done;
+    }
+    if (!done) {
+      *aviFAIL = -1;
+      snprintf(message, sizeof message, "cannot %s the checkpoint file '%s'", iStatus == -8 ? "write" : "read",
+               accINFILE);
+    }
+    set_message(avcMSG, MsgSize, message);
+    return;
+  }
+#endif
 
   if (iStatus == 0) {
     /* Inform the user, as DISCON.f90 does (aviFAIL = 1: a message, not an error). */

@@ -54,10 +54,11 @@ struct DisconSettings {
 
 /// The DISCON controller. The library keeps its state itself (Fortran SAVE variables, C statics):
 /// what the caller's `state` holds is only the bookkeeping (calls made, the last call's time, the
-/// demands held between calls). So a DISCON controller can neither be rewound nor copied nor
-/// serialised: a state that has not seen every call made so far is refused. One instance is one
-/// controller for one turbine and one run; the first call initialises the library (record 1 = 0),
-/// finish() or the destructor makes the final call (record 1 = −1).
+/// demands held between calls). So a DISCON controller can neither be rewound nor copied: a state
+/// that has not seen every call made so far is refused. It can be checkpointed when the library
+/// makes OpenFAST's pack and unpack calls (record 1 = −8 and −9, with the file in accINFILE). One
+/// instance is one controller for one turbine and one run; the first call initialises the library
+/// (record 1 = 0), finish() or the destructor makes the final call (record 1 = −1).
 class DisconController final : public Controller {
  public:
   /// The caller's part of the state.
@@ -84,9 +85,17 @@ class DisconController final : public Controller {
   /// pitch or torque override, a contactor other than 0 or 1, or too many logging channels; Error
   /// when `state` is not the one of the last call (a rewind) or after finish().
   ControllerDemand step(const ControllerInputs& in, std::any& state) const override;
-  /// An InputError: the library keeps its state where tdsim cannot see it (the Bladed interface's
-  /// pack and unpack calls, avrSWAP(1) = −8 and −9, are not made).
+  /// The bookkeeping, avrSWAP as the last call left it, and the library's own state: called with
+  /// record 1 = −8 and accINFILE a temporary file (record 50 its length), it writes its state there,
+  /// as in OpenFAST's FAST_CreateCheckpoint_T; the array and accINFILE are restored afterwards. An
+  /// InputError when the library writes nothing (it does not support checkpoints), or fails; an
+  /// Error for a state that is not the library's current one.
   void save_state(const std::any& state, CheckpointWriter& out) const override;
+  /// The inverse: record 1 = −9 with the state's file in accINFILE (FAST_RestoreFromCheckpoint_T),
+  /// which replaces whatever state the library had (its first call's, from the System's initial
+  /// state); the array saved is restored afterwards, so the next call sees what it would have seen
+  /// in the uninterrupted run.
+  void load_state(CheckpointReader& in, std::any& state) const override;
   /// The final call (record 1 = −1), once; nothing when the library was never called. InputError as
   /// step's when it fails.
   void finish();
@@ -112,6 +121,8 @@ class DisconController final : public Controller {
  private:
   struct Library;
   void call_library(double time) const;
+  /// The call of record 1 = `status` with `file` as accINFILE; the array and accINFILE as they were after.
+  void call_with_file(int status, const std::string& file) const;
 
   DisconSettings settings_;
   std::unique_ptr<Library> library_;
