@@ -160,6 +160,10 @@ std::vector<Outcome> gather_outcomes(std::vector<Outcome> mine, const MpiJob& jo
 
 int run(const MpiJob& job, const std::string& input, const std::vector<std::string>& overrides, bool json, bool quiet) {
   const Case c = load_case(input, overrides);
+  if (job.rank() == 0) {  // before the solve, not after it
+    for (const char* extension : {".1", ".3", ".hst", ".yaml"})
+      meshes::AtomicOutputs::check_writable(c.output.string() + extension);
+  }
   const meshes::PanelMesh whole = c.mesh.symmetry.any() ? c.mesh.expanded() : c.mesh;
   const BemBody full = make_body(whole, c.modes);  // hydrostatics integrate over every panel
   const Solver solver(make_body(c.mesh, c.modes, c.interior_lid), c.substructure.water);

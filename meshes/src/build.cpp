@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "meshes/cad.hpp"
 #include "meshes/embree_queries.hpp"
 #include "meshes/error.hpp"
@@ -91,12 +95,22 @@ BuiltMesh build_mesh(const Substructure& substructure) {
   for (const auto& component : substructure.components) built.whole.append(panel_component(component));
 
   // Gaps below the smaller panel size of the pair are where BEM near-field integrals lose accuracy.
-  double largest_panel = 0.0;
-  for (const auto& c : substructure.components) largest_panel = std::max(largest_panel, c.panel_size);
+  // A .gdf component without panel_size: the root of its panels' mean area.
+  std::vector<double> panel_size, area(substructure.components.size(), 0.0), count(area.size(), 0.0);
+  for (std::size_t k = 0; k < built.whole.panel_count(); ++k) {
+    const auto c = static_cast<std::size_t>(built.whole.panels[k].component);
+    area[c] += built.whole.geometry(k).area;
+    count[c] += 1.0;
+  }
+  for (std::size_t c = 0; c < area.size(); ++c) {
+    const double given = substructure.components[c].panel_size;
+    panel_size.push_back(given > 0.0 || count[c] == 0.0 ? given : std::sqrt(area[c] / count[c]));
+  }
+  const double largest_panel = *std::max_element(panel_size.begin(), panel_size.end());
   for (const auto& gap : component_clearances(built.whole, 2.0 * largest_panel)) {
     const auto& a = substructure.components[gap.first];
     const auto& b = substructure.components[gap.second];
-    if (gap.gap < std::min(a.panel_size, b.panel_size)) {
+    if (gap.gap < std::min(panel_size[std::size_t(gap.first)], panel_size[std::size_t(gap.second)])) {
       built.warnings.push_back(fmt::format(
           "components '{}' and '{}' are only {:.3g} m apart (near ({:.2f}, {:.2f}, {:.2f})), less than their panel "
           "size: near-field BEM integrals lose accuracy there",

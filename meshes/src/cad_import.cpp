@@ -51,9 +51,7 @@ PanelMesh panel_file_component(const FileGeometry& file, const Component& compon
   const auto place = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
     return rotation * (file.scale * p) + component.position;
   };
-  auto ext = file.path.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext == ".gdf") {
+  if (extension_of(file.path) == ".gdf") {
     // A WAMIT mesh is already a panel mesh: placed, but neither clipped nor remeshed.
     PanelMesh mesh = read_gdf(file.path).expanded();
     for (auto& v : mesh.vertices) v = place(v);

@@ -37,7 +37,7 @@ ConfigNode ConfigNode::load_file(const std::filesystem::path& path) {
   std::stringstream text;
   text << in.rdbuf();
   try {
-    auto source = std::make_shared<const Source>(Source{path});
+    auto source = std::make_shared<const Source>(Source{path, {}});
     ConfigNode root(YAML::Load(text.str()), source, "");
     if (!root.is_map()) root.fail("expected a YAML map at the top of the file");
     return root;
@@ -57,7 +57,13 @@ std::string ConfigNode::as_flow_yaml() const {
 
 ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& path,
                                                 const std::vector<std::string>& overrides) {
-  ConfigNode root = load_file(path);
+  ConfigNode loaded = load_file(path);
+  Source source{path, {}};
+  for (const auto& assignment : overrides) {
+    const auto equals = assignment.find('=');
+    if (equals != std::string::npos) source.overrides.push_back({assignment.substr(0, equals), assignment});
+  }
+  ConfigNode root(loaded.node_, std::make_shared<const Source>(std::move(source)), "");
   std::vector<std::pair<std::string, YAML::Node>> assignments;  // dotted key, value
   for (const auto& assignment : overrides) {
     const auto equals = assignment.find('=');
@@ -126,13 +132,21 @@ ConfigNode ConfigNode::load_file_with_overrides(const std::filesystem::path& pat
 
 ConfigNode ConfigNode::load_string(const std::string& text, const std::string& origin) {
   try {
-    return ConfigNode(YAML::Load(text), std::make_shared<const Source>(Source{origin}), "");
+    return ConfigNode(YAML::Load(text), std::make_shared<const Source>(Source{origin, {}}), "");
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}: invalid YAML: {}", origin, e.msg));
   }
 }
 
 std::string ConfigNode::where() const {
+  const auto& overrides = source_->overrides;
+  for (auto o = overrides.rbegin(); o != overrides.rend(); ++o) {  // the last one given wins
+    const std::string& key = o->key;
+    const bool inside = key_path_.size() > key.size() && key_path_.compare(0, key.size(), key) == 0 &&
+                        (key_path_[key.size()] == '.' || key_path_[key.size()] == '[');
+    if (key_path_ == key || inside)
+      return fmt::format("{}, --set {}: {}", source_->file.string(), o->assignment, key_path_);
+  }
   const auto mark = node_.Mark();
   std::string location = source_->file.string();
   if (mark.line >= 0) location += fmt::format(":{}", mark.line + 1);

@@ -120,12 +120,6 @@ std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const PanelMesh& mesh) 
   return triangles;
 }
 
-std::string extension_of(const std::filesystem::path& path) {
-  auto ext = path.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return ext;
-}
-
 }  // namespace
 
 std::filesystem::path tags_path(const std::filesystem::path& mesh_path) {

@@ -160,7 +160,15 @@ Component parse_component(const ConfigNode& node, bool is_platform) {
   }
   c.geometry = parse_geometry(node.child("geometry"));
   c.position = node.vector3_or("position", Eigen::Vector3d::Zero());
-  c.panel_size = node.positive("panel_size");
+  // A WAMIT mesh keeps its own panels (cad_import.cpp): it needs no panel_size, 0 meaning "its own".
+  const auto* file = std::get_if<FileGeometry>(&c.geometry);
+  if (file != nullptr && extension_of(file->path) == ".gdf" && !node.has("panel_size")) {
+    for (const char* key : {"waterline_panel_size", "edge_panel_size"}) {
+      if (node.has(key)) node.child(key).fail("a .gdf component keeps its own panels; it takes no panel sizes");
+    }
+  } else {
+    c.panel_size = node.positive("panel_size");
+  }
   c.waterline_panel_size =
       node.has("waterline_panel_size") ? node.positive("waterline_panel_size") : 0.5 * c.panel_size;
   if (c.waterline_panel_size > c.panel_size) {

@@ -127,6 +127,7 @@ int run(const Common& c, const Checkpoints& checkpoints) {
   options.checkpoint += ".checkpoint";
   if (options.checkpoint_every > 0.0 || options.resume)
     options.fingerprint = tdsim::inputs_sha256(config, c.overrides, "run");
+  meshes::AtomicOutputs::check_writable(config.output.file);
   tdsim::check_disk_space(system, options, config.output.file);
   const auto start =
       options.resume ? tdsim::State{} : system.initial_state(start_offsets(system) + system.initial_state().q);

@@ -115,6 +115,16 @@ TEST_F(BemgenCli, AnIllConditionedFrequencyIsReportedAndTheOthersAreWritten) {
   EXPECT_EQ(flagged, 1u);
 }
 
+TEST_F(BemgenCli, AnOutputDirectoryThatDoesNotExistIsRefusedBeforeTheSolve) {
+  // The outputs are written after the last frequency: a directory missing is said at once, before
+  // the first progress line, not after the solve.
+  const auto r = run("bemgen", write_case("") + " --set output=missing/ball");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("missing/ball.1': directory '"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing' does not exist"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("[1/"), std::string::npos) << r.err;
+}
+
 TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
   std::filesystem::create_directories(dir_ / "out");
   std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 5}\ncomponents:\n  - name: ball\n"

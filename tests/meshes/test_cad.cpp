@@ -152,7 +152,7 @@ TEST(Cad, ScaleAndRotationApplyBeforePosition) {
   EXPECT_LT(test::relative_error(h.volume, 2.0 * 4.0 * 2.0), 5e-3);
   EXPECT_NEAR(h.cob.x(), 10.0, 1e-3);
   EXPECT_NEAR(h.cob.z(), -1.0, 5e-3);
-  EXPECT_LT(test::relative_error(h.waterplane_ixx, 2.0 * 64.0 / 12.0), 5e-3);        // ∬ y² dA = b a³ / 12
+  EXPECT_LT(test::relative_error(h.waterplane_ixx, 2.0 * 64.0 / 12.0), 5e-3);               // ∬ y² dA = b a³ / 12
   EXPECT_LT(test::relative_error(h.waterplane_iyy, 4.0 * 8.0 / 12.0 + 8.0 * 100.0), 5e-3);  // about the origin
 }
 
@@ -169,6 +169,23 @@ TEST(Cad, GdfFileComponentIsTakenAsItIs) {
   EXPECT_EQ(built.whole.panel_count(), oc3.whole.panel_count());
   EXPECT_NEAR(built.summary.total.volume, oc3.summary.total.volume, 1e-4);
   EXPECT_NEAR(built.summary.total.cob.x(), 5.0, 1e-9);
+  // It keeps its own panels, so it needs no panel_size (issue #19), and takes no other sizes.
+  std::ofstream(dir / "bare.yaml") << "name: t\nwater: {depth: 320}\ncomponents:\n  - name: spar\n"
+                                      "    geometry: {type: file, path: spar.gdf}\n    position: [5, 0, 0]\n";
+  const auto bare = meshes::build_mesh(meshes::load_substructure(dir / "bare.yaml"));
+  EXPECT_EQ(bare.whole.panel_count(), built.whole.panel_count());
+  EXPECT_EQ(bare.summary.total.volume, built.summary.total.volume);
+  std::ofstream(dir / "sized.yaml") << "name: t\nwater: {depth: 320}\ncomponents:\n  - name: spar\n"
+                                       "    geometry: {type: file, path: spar.gdf}\n    waterline_panel_size: 0.5\n";
+  try {
+    meshes::load_substructure(dir / "sized.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const meshes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sized.yaml:6: components[0].waterline_panel_size: a .gdf component keeps "
+                                         "its own panels; it takes no panel sizes"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // --set overrides (ConfigNode::load_file_with_overrides): a new `type` replaces the map's other keys,
-// and a key path through a text value or a list is one sentence naming the file and line.
+// a key path through a text value or a list is one sentence naming the file and line, and an error
+// in a value an override gave names the override.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -62,4 +63,30 @@ TEST(ConfigOverrides, AKeyInsideATextValueOrAListIsOneSentence) {
       << list;
   EXPECT_EQ(list.find("files it names"), std::string::npos) << list;
   EXPECT_NE(refusal("waves.hs.value=1").find("model.yaml:2: waves.hs is '3.6', not a map"), std::string::npos);
+}
+
+TEST(ConfigOverrides, AnErrorInAValueSetBySetNamesTheOverride) {
+  // A value from --set has no line in the file: the message names the override, for its key and
+  // for any key inside it; the keys of the file keep their lines, and the last override of a key wins.
+  const auto message = [](const std::vector<std::string>& overrides, const std::string& key) {
+    const auto waves = meshes::ConfigNode::load_file_with_overrides(model_file(), overrides).child("waves");
+    try {
+      (void)waves.positive(key);
+    } catch (const meshes::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const auto direct = message({"waves.hs=-1"}, "hs");
+  EXPECT_NE(direct.find("model.yaml, --set waves.hs=-1: waves.hs: expected a positive number, got -1"),
+            std::string::npos)
+      << direct;
+  const auto inside = message({"waves={type: jonswap, hs: -2, tp: 10}"}, "hs");
+  EXPECT_NE(inside.find("model.yaml, --set waves={type: jonswap, hs: -2, tp: 10}: waves.hs: expected a positive"),
+            std::string::npos)
+      << inside;
+  const auto last = message({"waves.hs=-1", "waves.hs=-3"}, "hs");
+  EXPECT_NE(last.find("--set waves.hs=-3: waves.hs"), std::string::npos) << last;
+  const auto root = meshes::ConfigNode::load_file_with_overrides(model_file(), {"waves.tp=-1"});
+  EXPECT_EQ(root.child("headings_deg").where(), model_file().string() + ":3: headings_deg");
 }

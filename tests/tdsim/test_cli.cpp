@@ -243,7 +243,8 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
     EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "oc3.out")) << arguments;
   };
-  expect("run " + oc3_arguments(dir, "--set simulation.dt=0"), "expected a positive number");
+  expect("run " + oc3_arguments(dir, "--set simulation.dt=0"),
+         "regular.yaml, --set simulation.dt=0: simulation.dt: expected a positive number");
   expect("run " + oc3_arguments(dir, "--set hydro.colour=red"), "unknown key 'colour'");
   // Refused before the database is read (so also when ../shared is absent): 67 responses of 600 s.
   expect("run " + oc3_arguments(dir, "--set waves.memory_limit_mb=1"), "above waves.memory_limit_mb = 1;");
@@ -261,6 +262,9 @@ TEST(TdsimCli, BadInputIsOneSentenceAndNoOutput) {
   expect("run " + oc3_arguments(dir, "--set simulation.dt=5 --set output.dt=5"), "too large for rk4");
   expect("run " + oc3_arguments(dir, "--set output.dt=0.03"),
          "output.dt: expected a multiple of simulation.dt (0.0125 s), got 0.03 s");
+  // An output directory that does not exist: said before the run, not after it.
+  expect("run " + oc3_arguments(dir, "--set output.file=" + (dir / "missing/oc3.out").string()),
+         "missing' does not exist");
   // NaN in a WAMIT file.
   for (const char* ext : {".1", ".3", ".hst"}) {
     std::filesystem::copy_file(test::shared_data() / ("oc3/Spar" + std::string(ext)),

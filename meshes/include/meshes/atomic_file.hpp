@@ -19,6 +19,9 @@ class AtomicOutputs {
   AtomicOutputs& operator=(const AtomicOutputs&) = delete;
   ~AtomicOutputs();
 
+  /// Throws the IoError write() would throw for `path` — its directory missing or not writable —
+  /// so a long run can check before its work, not after (a probe file created and removed).
+  static void check_writable(const std::filesystem::path& path);
   /// Writes `path` (through a temporary file) with `writer`; throws IoError when it cannot.
   void write(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer);
   void commit();

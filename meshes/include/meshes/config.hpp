@@ -64,13 +64,19 @@ class ConfigNode {
   /// A path given relative to the directory of this file.
   std::filesystem::path path(const std::string& key) const;
 
-  /// "file:line: key.path" — the prefix of every message about this node.
+  /// "file:line: key.path" — the prefix of every message about this node; for a node a `--set`
+  /// override gave (its key or one inside it), "file, --set key=value: key.path" instead.
   std::string where() const;
   [[noreturn]] void fail(const std::string& what) const;
 
  private:
+  struct Override {
+    std::string key;         ///< dotted, as given
+    std::string assignment;  ///< key=value, as given
+  };
   struct Source {
     std::filesystem::path file;
+    std::vector<Override> overrides;  ///< in the order applied
   };
   /// A map key's text; InputError unless it is a scalar.
   std::string key_name(const YAML::Node& key) const;

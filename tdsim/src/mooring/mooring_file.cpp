@@ -410,6 +410,7 @@ class Reader {
   }
 
   void map_option(const Fields& f) {
+    if (f.items.empty()) return;  // a line of other white space than blanks and tabs (a form feed)
     const auto key = lower(f.items[0]);
     if (key == "repeat") {
       if (f.items.size() < 2) f.fail("expected REPEAT and one angle or more (degrees)");
