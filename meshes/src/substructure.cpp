@@ -136,7 +136,8 @@ MassProperties parse_mass(const ConfigNode& node) {
     if (!node.has(key)) node.fail(fmt::format("'mass', 'cog' and 'inertia' go together: '{}' is missing", key));
   }
   MassProperties m;
-  m.mass = node.positive("mass");
+  m.mass = node.number("mass");
+  if (!(m.mass >= 0.0)) node.child("mass").fail(fmt::format("expected a mass >= 0 kg, got {}", m.mass));
   m.cog = node.vector3("cog");
   const auto inertia_node = node.child("inertia");
   const auto i = inertia_node.as_numbers();
@@ -146,6 +147,8 @@ MassProperties parse_mass(const ConfigNode& node) {
   if (eigen.eigenvalues().minCoeff() < 0.0) {
     inertia_node.fail("the inertia tensor must be positive semi-definite");
   }
+  if (m.mass == 0.0 && !m.inertia.isZero())
+    inertia_node.fail("a component of mass 0 has no inertia either (give it a mass, or inertia 0)");
   return m;
 }
 
@@ -184,7 +187,11 @@ Component parse_component(const ConfigNode& node, bool is_platform) {
   } else {
     node.child("discretization").fail(fmt::format("expected equal-area or inscribed, got '{}'", discretization));
   }
-  if (node.has("mass") || node.has("cog") || node.has("inertia")) c.mass = parse_mass(node);
+  // mass: 0 is a component without mass (its rigid body's mass is given on another component).
+  if (node.has("mass") || node.has("cog") || node.has("inertia")) {
+    const MassProperties m = parse_mass(node);
+    if (m.mass > 0.0) c.mass = m;
+  }
   if (node.has("joint")) {
     if (is_platform) {
       node.child("joint").fail(

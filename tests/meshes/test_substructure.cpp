@@ -57,6 +57,16 @@ TEST(Substructure, IssueExampleLoads) {
   EXPECT_EQ(s.components[0].waterline_panel_size, 0.75);
 }
 
+TEST(Substructure, MassZeroIsAComponentWithoutMass) {
+  // A column of a multi-column platform whose mass the platform's first component carries (issue
+  // #19): `mass: 0` (with a zero inertia) is the same as no mass keys.
+  const auto s = test::substructure_from(test::replaced(
+      kIssueExample, "mass: 180000\n    cog: [20, 0, -1.5]\n    inertia: [4.87e7, 4.87e7, 3.0e6, 0, 0, 0]",
+      "mass: 0\n    cog: [20, 0, -1.5]\n    inertia: [0, 0, 0, 0, 0, 0]"));
+  EXPECT_FALSE(s.components[1].mass);
+  EXPECT_TRUE(s.components[0].mass);
+}
+
 TEST(Substructure, InfiniteDepth) {
   EXPECT_TRUE(
       std::isinf(test::substructure_from(test::replaced(kIssueExample, "depth: 320.0", "depth: inf")).water.depth));
@@ -88,6 +98,9 @@ TEST(Substructure, BadValuesAreOneClearSentence) {
       {test::replaced(kIssueExample, "mass: 180000", "mass: lots"), "expected a number, got 'lots'"},
       {test::replaced(kIssueExample, "cog: [20, 0, -1.5]", "cog: [20, 0]"), "expected a list of 3 numbers"},
       {test::replaced(kIssueExample, "    mass: 180000\n", ""), "'mass' is missing"},
+      {test::replaced(kIssueExample, "mass: 180000", "mass: -1"), "components[1].mass: expected a mass >= 0 kg"},
+      {test::replaced(kIssueExample, "mass: 180000", "mass: 0"),
+       "components[1].inertia: a component of mass 0 has no inertia either"},
       {test::replaced(kIssueExample, "name: wec", "name: platform"), "used twice"},
       {test::replaced(kIssueExample, "    mass: 7466330\n",
                       "    joint: {type: slider, axis: [0, 0, 1]}\n    mass: 7466330\n"),
