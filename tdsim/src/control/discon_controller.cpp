@@ -57,6 +57,19 @@ std::string new_temporary_file(const std::string& suffix, const std::string& lib
   return name;
 }
 
+/// A new_temporary_file, removed with this.
+struct ScratchFile {
+  ScratchFile(const std::string& suffix, const std::string& library, const std::string& what)
+      : path(new_temporary_file(suffix, library, what)) {}
+  ~ScratchFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+  const std::string path;
+};
+
 /// A copy of `source` in the temporary directory, of the same extension (a new name, so dlopen can
 /// never take it for a library already loaded).
 std::string private_copy_of(const std::string& source) {
@@ -216,20 +229,10 @@ void DisconController::save_state(const std::any& state, CheckpointWriter& out) 
   out(s, lib.swap, lib.generator_contactor, lib.brake_status, lib.last_pitch_demand);
   std::string packed;  // the library's own state; none before its first call
   if (lib.calls > 0) {
-    const std::string file = new_temporary_file(".dll.chkp", settings_.library, "its checkpoint file");
-    const auto remove = [&] {
-      std::error_code ignored;
-      std::filesystem::remove(file, ignored);
-    };
-    try {
-      call_with_file(-8, file);
-      std::ifstream in(file, std::ios::binary);
-      packed.assign(std::istreambuf_iterator<char>(in), {});
-    } catch (...) {
-      remove();
-      throw;
-    }
-    remove();
+    const ScratchFile file(".dll.chkp", settings_.library, "its checkpoint file");
+    call_with_file(-8, file.path);
+    std::ifstream in(file.path, std::ios::binary);
+    packed.assign(std::istreambuf_iterator<char>(in), {});
     if (packed.empty())
       throw meshes::InputError(fmt::format(
           "DISCON library '{}' wrote nothing when asked for its state at t = {:g} s (avrSWAP(1) = -8, the file in "
@@ -253,19 +256,9 @@ void DisconController::load_state(CheckpointReader& in, std::any& state) const {
     if (lib.calls > 0) in.corrupt();
     return;
   }
-  const std::string file = new_temporary_file(".dll.chkp", settings_.library, "its checkpoint file");
-  const auto remove = [&] {
-    std::error_code ignored;
-    std::filesystem::remove(file, ignored);
-  };
-  try {
-    std::ofstream(file, std::ios::binary) << packed;
-    call_with_file(-9, file);
-  } catch (...) {
-    remove();
-    throw;
-  }
-  remove();
+  const ScratchFile file(".dll.chkp", settings_.library, "its checkpoint file");
+  std::ofstream(file.path, std::ios::binary) << packed;
+  call_with_file(-9, file.path);
   lib.calls = s.calls;
 }
 
