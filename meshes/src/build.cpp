@@ -136,14 +136,18 @@ BuiltMesh build_mesh(const Substructure& substructure) {
       used = {true, true};
       break;
   }
-  for (auto [wanted, has, plane] :
-       {std::tuple{used.xz, found.xz, "xz (y = 0)"}, std::tuple{used.yz, found.yz, "yz (x = 0)"}}) {
-    if (wanted && !has) {
+  for (auto [wanted, has, plane, axis] :
+       {std::tuple{used.xz, found.xz, "xz (y = 0)", 1}, std::tuple{used.yz, found.yz, "yz (x = 0)", 0}}) {
+    if (has) continue;
+    const std::string why = symmetry_failure(built.whole, substructure.reference_point, axis);
+    if (wanted) {
       throw InputError(
-          fmt::format("{}: symmetry: the substructure is not symmetric about the {} plane "
-                      "(geometry, panels and reference point must all be); use 'auto' or 'none'",
-                      substructure.file.string(), plane));
+          fmt::format("{}: symmetry: the substructure is not symmetric about the {} plane: {}; use "
+                      "'auto' or 'none'",
+                      substructure.file.string(), plane, why));
     }
+    if (substructure.symmetry == SymmetryRequest::Auto)
+      built.summary_notes.push_back(fmt::format("symmetry auto: no {} plane: {}", plane, why));
   }
   built.stored = reduce_by_symmetry(built.whole, used);
   built.summary = summarize(built.stored, substructure.reference_point);

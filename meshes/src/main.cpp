@@ -30,6 +30,7 @@ int build(const std::string& input, const std::string& output, const std::string
     fmt::print("{}\n", summary_json(built.summary));
   } else {
     fmt::print("{}", summary_text(built.summary, substructure.name));
+    for (const auto& note : built.summary_notes) fmt::print("{}\n", note);
     fmt::print("wrote {} and {} in {:.2f} s\n", output, tags_path(output).string(), seconds);
   }
   return 0;

@@ -1,4 +1,5 @@
-// Symmetry planes: detection on the shipped examples, reduction, and refusal of a false request.
+// Symmetry planes: detection on the shipped examples, reduction, refusal of a false request, and why
+// a plane is missing.
 #include <gtest/gtest.h>
 
 #include "helpers.hpp"
@@ -43,6 +44,43 @@ TEST(Symmetry, RequestedPlaneTheBodyLacksIsAnError) {
   const auto b = meshes::build_mesh(s);
   EXPECT_FALSE(b.stored.symmetry.any());
   EXPECT_EQ(b.stored.panel_count(), b.whole.panel_count());
+}
+
+TEST(Symmetry, AutoSaysWhyAPlaneIsMissing) {
+  // WindWEC pitching has no yz plane (the float at x = 20 m): auto names the first panel without
+  // a mirror image and how far the nearest centroid is; a request for the plane says the same.
+  const auto b = built("windwec/substructure-pitching.yaml");
+  ASSERT_EQ(b.summary_notes.size(), 1u);
+  EXPECT_NE(b.summary_notes[0].find("symmetry auto: no yz (x = 0) plane: panel "), std::string::npos);
+  EXPECT_NE(b.summary_notes[0].find(" of 'wec' at ("), std::string::npos) << b.summary_notes[0];
+  EXPECT_NE(b.summary_notes[0].find("has no mirror image: the nearest centroid to its image is"), std::string::npos);
+  EXPECT_TRUE(built("oc3/substructure.yaml").summary_notes.empty());
+  auto s = meshes::load_substructure(test::source_dir() / "examples/windwec/substructure-pitching.yaml");
+  s.symmetry = meshes::SymmetryRequest::YZ;
+  try {
+    meshes::build_mesh(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const meshes::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not symmetric about the yz (x = 0) plane: panel "), std::string::npos)
+        << e.what();
+  }
+  // The reference point off the plane, and a mirror pair of components (issue #19's three columns:
+  // the image of one is the other, which per-component symmetry does not accept yet).
+  const auto cylinder = test::single("{type: cylinder, radius: 1, z_top: 1, z_bottom: -2}", 0.4);
+  const auto whole = meshes::panel_component(cylinder.components[0]);
+  EXPECT_EQ(meshes::symmetry_failure(whole, Eigen::Vector3d(0, 0.5, 0), 1),
+            "the reference point is 0.5 m off the plane");
+  EXPECT_EQ(meshes::symmetry_failure(whole, Eigen::Vector3d::Zero(), 1), "");
+  auto left = cylinder.components[0], right = cylinder.components[0];
+  left.name = "left";
+  right.name = "right";
+  left.position = Eigen::Vector3d(0, 5, 0);
+  right.position = Eigen::Vector3d(0, -5, 0);
+  auto pair = meshes::panel_component(left);
+  pair.append(meshes::panel_component(right));
+  const auto why = meshes::symmetry_failure(pair, Eigen::Vector3d::Zero(), 1);
+  EXPECT_NE(why.find("of 'left' at ("), std::string::npos) << why;
+  EXPECT_NE(why.find("has its mirror image in 'right'"), std::string::npos) << why;
 }
 
 TEST(Symmetry, SummaryDescribesTheWholeBody) {

@@ -25,6 +25,8 @@ struct BuiltMesh {
   PanelMesh stored;  ///< reduced by the symmetry planes in use (WAMIT ISX/ISY)
   MeshSummary summary;
   std::vector<std::string> warnings;
+  /// Facts worth a line beside the summary: why `symmetry: auto` found no plane.
+  std::vector<std::string> summary_notes;
 };
 
 /// The wetted panel mesh of one component, global frame, one component named after it.
