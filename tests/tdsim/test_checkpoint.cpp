@@ -64,10 +64,11 @@ bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 
 /// The run of `system` with a checkpoint every `checkpoint_steps` steps, thrown out of at the
-/// progress report of `crash_percent`, then resumed from its last checkpoint.
+/// progress report of `crash_percent`, then resumed from its last checkpoint by `resumer` (another
+/// System of the same model, as a new process would build it, or `system` itself).
 tdsim::RunResult interrupted_and_resumed(const tdsim::System& system, tdsim::RunOptions options,
                                          const std::filesystem::path& checkpoint, long checkpoint_steps,
-                                         int crash_percent) {
+                                         int crash_percent, const tdsim::System* resumer = nullptr) {
   std::filesystem::remove(checkpoint);
   options.checkpoint_every = double(checkpoint_steps) * options.dt;
   options.checkpoint = checkpoint;
@@ -79,7 +80,7 @@ tdsim::RunResult interrupted_and_resumed(const tdsim::System& system, tdsim::Run
   EXPECT_TRUE(std::filesystem::is_regular_file(checkpoint));
   options.progress = nullptr;
   options.resume = true;
-  return tdsim::simulate(system, tdsim::State{}, options);
+  return tdsim::simulate(resumer != nullptr ? *resumer : system, tdsim::State{}, options);
 }
 
 /// `resumed` is `whole`, bit for bit.
@@ -164,23 +165,12 @@ TEST(Checkpoint, ResumedRunOnADisconLibraryIsBitIdentical) {
   overrides.push_back(fmt::format("turbine.controller={{discon: {}}}", DISCON_BASELINE_LIBRARY));
   const auto config = tdsim::load_model_config(test::source_dir() / "examples/oc3/fowt.yaml", overrides);
   const tdsim::System uninterrupted(config);
-  auto options = tdsim::run_options(uninterrupted);
+  const auto options = tdsim::run_options(uninterrupted);
   const auto whole = tdsim::simulate(uninterrupted, uninterrupted.initial_state(), options);
   const auto [every, crash] = random_interruption(whole.steps, random);
   SCOPED_TRACE(fmt::format("a checkpoint every {} steps, interrupted at {} %", every, crash));
-  options.checkpoint_every = double(every) * options.dt;
-  options.checkpoint = dir / "discon.checkpoint";
-  options.fingerprint = "the test's inputs";
-  options.progress = [crash = crash](int percent, double, double) {
-    if (percent == crash) throw Interrupted{};
-  };
-  const tdsim::System crashed(config);
-  EXPECT_THROW(tdsim::simulate(crashed, crashed.initial_state(), options), Interrupted);
-  ASSERT_TRUE(std::filesystem::is_regular_file(options.checkpoint));
-  options.progress = nullptr;
-  options.resume = true;
-  const tdsim::System resumed(config);
-  expect_identical(whole, tdsim::simulate(resumed, tdsim::State{}, options));
+  const tdsim::System crashed(config), resumed(config);
+  expect_identical(whole, interrupted_and_resumed(crashed, options, dir / "discon.checkpoint", every, crash, &resumed));
 }
 
 TEST(Checkpoint, RefusalsAreOneSentence) {
