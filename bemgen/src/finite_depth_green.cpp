@@ -129,14 +129,23 @@ double piece_length(double a, double h, double R, double k0) {
 // however close the poles) and of the three image exponentials (f₂ = (k+K)/Δ). Each pole p (residue
 // r) is taken out over a window [p − w, p + w], whose PV integral r PV∫ g/(k − p) =
 // r ∫₀^w (g(p + t) − g(p − t))/t dt is a sum over nodes p ± t too.
+// At ω = 0 (K = 0) both families grow like 1/(kh) as k → 0 (the divergent (2/h) ln(1/k₀) of G): each
+// has e^{−2kh}/(kh) taken out, with its weights in `regularization`, whose integrals return as the
+// constant zero_frequency_constant.
 struct WavenumberRule {
-  std::vector<double> k, surface_weight, image_weight;
-  void add(double node, double surface, double image) {
+  std::vector<double> k, surface_weight, image_weight, regularization;
+  void add(double node, double surface, double image, double regular = 0.0) {
     k.push_back(node);
     surface_weight.push_back(surface);
     image_weight.push_back(image);
+    regularization.push_back(regular);
   }
 };
+
+// ω = 0: with (2/h) e^{−2kh}/k taken out of the integrand, W is the integral less (2/h) ln 4, since
+// ∫₀^∞ (J₀(kR) − e^{−kb}) dk/k = ln(2b/R) (Mellin transforms of J₀ and e^{−t}) and G → −(2/h) ln(R/h)
+// far away (the divergent −(2/h)(ln(k₀h/2) + γ) and −iπ/h of G dropped): b = 2h.
+double zero_frequency_constant(double h) { return -2.0 / h * std::log(4.0); }
 
 // The break points of the composite wavenumber rule on [0, k_end]: the pole windows at k₀ and K
 // (when `with_poles`); between the poles one point when they are close (deep water: k₀ − K ≈
@@ -179,14 +188,14 @@ void for_each_wavenumber_node(const std::vector<double>& breaks, double k_end, d
 }
 
 WavenumberRule wavenumber_rule(double K, double h, double k0, double pole_factor, double radius) {
-  const bool infinite = std::isinf(K);
+  const bool infinite = std::isinf(K), zero = K == 0.0;
   // Every exponential of the table decays at least like e^{−kh} (|z − ζ| ≤ h).
   double k_end = kSeriesEnd / h;
   struct Pole {
     double at, half_width, surface_residue, image_residue;
   };
   std::vector<Pole> poles;
-  if (!infinite && K - std::min(K, 2.0 / h) < k_end) {
+  if (!infinite && !zero && K - std::min(K, 2.0 / h) < k_end) {
     // Residues of f₁ at K: 4K² e^{−2Kh}/Δ(K) = −2K; at k₀ (k₀ − K = (k₀ + K) e^{−2k₀h}): A, as f₂.
     poles = {{k0, std::min(k0, 2.0 / h), pole_factor, pole_factor}, {K, std::min(K, 2.0 / h), -2.0 * K, 0.0}};
     k_end = std::max(k_end, k0 + poles[0].half_width);
@@ -209,7 +218,7 @@ WavenumberRule wavenumber_rule(double K, double h, double k0, double pole_factor
       surface -= p.surface_residue / (k - p.at);
       image -= p.image_residue / (k - p.at);
     }
-    rule.add(k, weight * surface, weight * image);
+    rule.add(k, weight * surface, weight * image, zero ? weight * decay / (k * h) : 0.0);
   });
   for (const Pole& p : poles) {
     for (std::size_t q = 0; q < kRule.node.size(); ++q) {
@@ -266,6 +275,9 @@ class FiniteDepthTable {
       : radial_{0.0, radius * radius, 2}, sum_{-2.0 * h, 0.0, 4}, difference_{0.0, h * h, 2} {
     const WavenumberRule rule = wavenumber_rule(K, h, k0, pole_factor, radius);
     const std::size_t count = rule.k.size();
+    // ω = 0: each family less e^{−2kh}/(kh), without J₀ (it is a constant).
+    double regularization = 0.0;
+    for (double r : rule.regularization) regularization += r;
     for (int pv = 0; pv < radial_.patches; ++pv) {
       // J₀(kR) and (1/R) ∂J₀(kR)/∂R = −k J₁(kR)/R at the R nodes (R > 0: the nodes are interior).
       const auto squares = radial_.nodes(pv);
@@ -280,6 +292,7 @@ class FiniteDepthTable {
       // Σₘ over the rule of the R factors times the vertical factors (value, derivative) at each node.
       const auto tabulate = [&](const std::vector<double>& vertical, const std::vector<double>& vertical_derivative) {
         Patch samples{};
+        for (auto& sample : samples) sample[0] = -regularization;
         for (std::size_t m = 0; m < count; ++m) {
           for (int a = 0; a < kTableNodes; ++a) {
             const double j = bessel[m * kTableNodes + a], jr = bessel_radial[m * kTableNodes + a];
@@ -353,8 +366,8 @@ std::vector<double> evanescent_wavenumbers(double K, double depth, int count) {
   const double c = K * depth;
   for (int n = 1; n <= count; ++n) {
     const double lo = (n - 0.5) * kPi, hi = n * kPi;
-    if (std::isinf(c)) {
-      k.push_back(lo / depth);
+    if (std::isinf(c) || c == 0.0) {
+      k.push_back((c == 0.0 ? hi : lo) / depth);
       continue;
     }
     // u tan u = −c written without the pole of tan: u sin u + c cos u = 0.
@@ -365,9 +378,10 @@ std::vector<double> evanescent_wavenumbers(double K, double depth, int count) {
   return k;
 }
 
-FiniteDepthGreen::FiniteDepthGreen(double K, double depth) : K_(K), h_(depth), infinite_(std::isinf(K)) {
-  if (!(K > 0.0) || !(depth > 0.0) || !std::isfinite(depth)) {
-    throw std::invalid_argument("FiniteDepthGreen needs K > 0 (or inf) and a finite depth h > 0");
+FiniteDepthGreen::FiniteDepthGreen(double K, double depth)
+    : K_(K), h_(depth), infinite_(std::isinf(K)), zero_frequency_(K == 0.0) {
+  if (!(K >= 0.0) || !(depth > 0.0) || !std::isfinite(depth)) {
+    throw std::invalid_argument("FiniteDepthGreen needs K ≥ 0 (or inf) and a finite depth h > 0");
   }
   evanescent_ = evanescent_wavenumbers(K, depth, kEvanescentCount);
   for (double k : evanescent_) {
@@ -375,7 +389,7 @@ FiniteDepthGreen::FiniteDepthGreen(double K, double depth) : K_(K), h_(depth), i
   }
   if (infinite_) {
     k0_ = std::numeric_limits<double>::infinity();
-  } else {
+  } else if (!zero_frequency_) {
     k0_ = finite_depth_wavenumber(K, depth);
     const double q = std::exp(-2.0 * k0_ * depth);
     pole_factor_ = (k0_ + K) / (1.0 - q + 2.0 * depth * (k0_ + K) * q);
@@ -395,7 +409,8 @@ FiniteDepthTerm FiniteDepthGreen::wave_term(const Eigen::Vector3d& x, const Eige
   t.gradient.head<2>() = (smooth.radial * horizontal).cast<Complex>();
   t.gradient.z() = smooth.sum + smooth.difference * difference;
   t.source_dz = smooth.sum - smooth.difference * difference;
-  if (!infinite_) {
+  if (zero_frequency_) t.value += zero_frequency_constant(h_);
+  if (has_propagating_mode()) {
     // The residue at k₀: −iπ A E(k₀) J₀(k₀R), as in near_field; (1/R) ∂J₀(k₀R)/∂R → −k₀²/2 at R = 0.
     Images images{sum, difference, h_};
     images.at(k0_, std::exp(-2.0 * k0_ * h_));
@@ -439,7 +454,7 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
   };
   std::array<Pole, 2> poles;
   int pole_count = 0;
-  if (!infinite_) {
+  if (has_propagating_mode()) {
     images.at(k0_, std::exp(-2.0 * k0_ * h_));
     const double j0 = ::j0(k0_ * R), j1 = ::j1(k0_ * R);
     poles[0] = {k0_,
@@ -480,6 +495,7 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
     const double amplitude_zeta = full * images.Ezeta - deep * k * images.surface;
     const double j0 = ::j0(k * R), j1 = ::j1(k * R);
     double v = amplitude * j0, vR = -amplitude * k * j1, vz = amplitude_z * j0, vzeta = amplitude_zeta * j0;
+    if (zero_frequency_) v -= 2.0 * decay / (k * h_);
     for (int p = 0; p < pole_count; ++p) {
       if (std::abs(k - poles[p].at) >= poles[p].half_width) continue;
       const double inverse = poles[p].sign / (k - poles[p].at);
@@ -494,12 +510,12 @@ FiniteDepthTerm FiniteDepthGreen::near_field(const Eigen::Vector3d& x, const Eig
     sum_zeta += weight * vzeta;
   });
   FiniteDepthTerm t;
-  t.value = value + sum;
+  t.value = value + sum + (zero_frequency_ ? zero_frequency_constant(h_) : 0.0);
   t.gradient.setZero();
   if (R > 1e-14) t.gradient.head<2>() = ((dR + sum_R) / R) * horizontal.cast<Complex>();
   t.gradient.z() = dz + sum_z;
   t.source_dz = dzeta + sum_zeta;
-  if (!infinite_) add_deep_water_part(t, x, xi, R);
+  if (has_propagating_mode()) add_deep_water_part(t, x, xi, R);
   return t;
 }
 
@@ -515,7 +531,11 @@ FiniteDepthTerm FiniteDepthGreen::eigenfunction_series(const Eigen::Vector3d& x,
     throw std::invalid_argument("FiniteDepthGreen::far_field needs R ≥ h/10");
   }
   Complex value = 0.0, dR = 0.0, dz = 0.0, dzeta = 0.0;
-  if (!infinite_) {
+  if (zero_frequency_) {
+    // The propagating mode's limit less its divergent constant (zero_frequency_constant).
+    value += -2.0 / h_ * std::log(R / h_);
+    dR += -2.0 / (h_ * R);
+  } else if (!infinite_) {
     Images images{x.z() + xi.z(), x.z() - xi.z(), h_};
     images.at(k0_, std::exp(-2.0 * k0_ * h_));
     const double c = -kPi * pole_factor_, kR = k0_ * R;

@@ -176,10 +176,8 @@ int run(const MpiJob& job, const std::string& input, const std::vector<std::stri
                     input, whole.panel_count(), memory / 1e9, available / 1e9));
   }
   std::vector<Problem> problems;
-  const bool finite_depth = std::isfinite(c.substructure.water.depth);
   if (c.include_limits) {
-    // In finite depth ω = 0 has no limit (heave added mass ~ ln(1/ω)): ω = ∞ only.
-    if (!finite_depth) problems.push_back({Problem::Kind::Zero, 0.0, {}});
+    problems.push_back({Problem::Kind::Zero, 0.0, {}});
     problems.push_back({Problem::Kind::Infinite, std::numeric_limits<double>::infinity(), {}});
   }
   std::vector<double> headings_rad;

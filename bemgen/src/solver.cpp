@@ -295,12 +295,14 @@ class DeepWater {
   bool finite_frequency_;
 };
 
-/// Water of depth h: John's W (finite_depth_green.hpp, at every frequency and ω = ∞; the seabed image
-/// 1/r₂ is in the Rankine part), φ_I ∝ cosh k₀(z+h)/cosh k₀h.
+/// Water of depth h: John's W (finite_depth_green.hpp, at every frequency, ω = 0 without G's divergent
+/// constant, and ω = ∞; the seabed image 1/r₂ is in the Rankine part), φ_I ∝ cosh k₀(z+h)/cosh k₀h.
 class FiniteDepth {
  public:
-  FiniteDepth(double K, bool finite_frequency, double depth)
-      : green_(finite_frequency ? K : std::numeric_limits<double>::infinity(), depth), K_(K), depth_(depth) {}
+  FiniteDepth(double K, Problem::Kind kind, double depth)
+      : green_(kind == Problem::Kind::Infinite ? std::numeric_limits<double>::infinity() : K, depth),
+        K_(K),
+        depth_(depth) {}
   bool has_wave_part() const { return true; }
   double K() const { return K_; }
   FiniteDepthTerm wave(const Eigen::Vector3d& x, const Eigen::Vector3d& xi) const { return green_.wave_term(x, xi); }
@@ -403,13 +405,7 @@ FrequencyResult Solver::solve(const Problem& problem) const {
   const bool finite = problem.kind == Problem::Kind::Finite;
   const double K = finite ? problem.omega * problem.omega / water_.gravity : 0.0;
   if (std::isinf(water_.depth)) return solve_in(problem, DeepWater(K, finite), started);
-  if (problem.kind == Problem::Kind::Zero) {
-    throw meshes::InputError(fmt::format(
-        "bemgen: water depth {} m: the ω = 0 limit does not exist in finite depth (the heave added mass grows like "
-        "ln(1/ω)); give frequencies only",
-        water_.depth));
-  }
-  return solve_in(problem, FiniteDepth(K, finite, water_.depth), started);
+  return solve_in(problem, FiniteDepth(K, problem.kind, water_.depth), started);
 }
 
 template <typename Water>

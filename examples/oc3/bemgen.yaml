@@ -6,7 +6,7 @@ substructure: substructure.yaml
 mesh: ../../out/oc3/oc3.gdf
 modes: rigid
 frequencies: {omega: {start: 0.1, stop: 3.0, step: 0.1}}
-include_limits: true                # ω = ∞ only: ω = 0 has no limit in finite depth
+include_limits: true                # ω = 0 (WAMIT's finite-depth PER = −1) and ω = ∞
 headings_deg: [0, 30]                # 30: the WindWEC study's load cases 2 and 4 (examples/windwec/study.yaml)
 irregular_frequencies: lid          # without it B spikes at the spar's first irregular frequency, 2.69 rad/s
 reference_length: 1.0

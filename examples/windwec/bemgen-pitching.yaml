@@ -6,7 +6,7 @@ substructure: substructure-pitching.yaml
 mesh: ../../out/windwec/pitching.gdf
 modes: ../../out/windwec/pitching.modes
 frequencies: {omega: {start: 0.1, stop: 3.0, step: 0.1}}
-include_limits: true                # ω = ∞ only: ω = 0 has no limit in finite depth
+include_limits: true                # ω = 0 (WAMIT's finite-depth PER = −1) and ω = ∞
 headings_deg: [0, 30]
 irregular_frequencies: lid          # without it B spikes at the float's (2.41, 2.81 rad/s) and spar's (2.69) irregular frequencies
 reference_length: 1.0

@@ -9,6 +9,7 @@
 #include <complex>
 #include <fstream>
 #include <map>
+#include <numbers>
 
 #include "helpers.hpp"
 #include "meshes/substructure.hpp"
@@ -125,7 +126,8 @@ TEST_F(BemgenCli, AnOutputDirectoryThatDoesNotExistIsRefusedBeforeTheSolve) {
   EXPECT_EQ(r.err.find("[1/"), std::string::npos) << r.err;
 }
 
-TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
+// OpenFAST's HydroDyn wants both limits in the .1 (PER = −1 and 0, Ā only).
+TEST_F(BemgenCli, FiniteDepthWritesBothLimits) {
   std::filesystem::create_directories(dir_ / "out");
   std::ofstream(dir_ / "s-finite.yaml") << "name: ball\nwater: {depth: 5}\ncomponents:\n  - name: ball\n"
                                            "    geometry: {type: sphere, radius: 1.0}\n    panel_size: 0.35\n";
@@ -133,11 +135,15 @@ TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
                                          "output: out/ball\n";
   const auto r = run("bemgen", at("finite.yaml"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("[2/2] omega = 1 rad/s"), std::string::npos) << r.err;  // ω = ∞ and ω = 1
-  std::ifstream one(dir_ / "out/ball.1");
-  const std::string text((std::istreambuf_iterator<char>(one)), {});
-  EXPECT_EQ(text.find("-0.100000E+01"), std::string::npos);  // no PER = −1 (ω = 0)
-  EXPECT_NE(text.find(" 0.000000E+00"), std::string::npos);  // PER = 0 (ω = ∞)
+  EXPECT_NE(r.err.find("[3/3] omega = 1 rad/s"), std::string::npos) << r.err;  // ω = 0, ∞ and 1
+  const auto database = test::read_wamit_files(dir_ / "out/ball", 6);
+  ASSERT_EQ(database.added_mass.size(), 3U);
+  for (double period : {-1.0, 0.0}) {
+    ASSERT_TRUE(database.added_mass.count(period)) << "PER " << period;
+    EXPECT_GT(database.added_mass.at(period)(2, 2), 0.0) << "PER " << period;
+  }
+  EXPECT_NEAR(database.added_mass.rbegin()->first, 2.0 * std::numbers::pi, 1e-5);  // ω = 1 rad/s
+  EXPECT_EQ(database.damping.at(-1.0).norm(), 0.0);
   std::ifstream sidecar(dir_ / "out/ball.yaml");
   const std::string yaml((std::istreambuf_iterator<char>(sidecar)), {});
   EXPECT_NE(yaml.find("depth: 5"), std::string::npos) << yaml;
@@ -145,12 +151,12 @@ TEST_F(BemgenCli, FiniteDepthWritesInfinityButNoZeroFrequency) {
 }
 
 // One substructure file (deep water here) for several depths: the case's water.depth reaches the
-// solver (finite depth: ω = ∞ but no ω = 0) and the sidecar.
+// solver and the sidecar.
 TEST_F(BemgenCli, TheCaseSetsTheWaterDepth) {
   std::filesystem::create_directories(dir_ / "out");
   const auto r = run("bemgen", write_case("water: {depth: 5}\n") + " --set frequencies.omega=[1.0]");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("[2/2] omega = 1 rad/s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[3/3] omega = 1 rad/s"), std::string::npos) << r.err;
   std::ifstream sidecar(dir_ / "out/ball.yaml");
   const std::string yaml((std::istreambuf_iterator<char>(sidecar)), {});
   EXPECT_NE(yaml.find("depth: 5"), std::string::npos) << yaml;

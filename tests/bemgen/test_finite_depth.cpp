@@ -12,12 +12,14 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "bemgen/finite_depth_green.hpp"
 #include "bemgen/solver.hpp"
 #include "helpers.hpp"
 #include "meshes/build.hpp"
 #include "meshes/error.hpp"
+#include "meshes/hydrostatics.hpp"
 
 namespace {
 
@@ -123,10 +125,57 @@ TEST(FiniteDepthCompoundCylinder, HeaveMatchesTheEigenfunctionExpansion) {
   EXPECT_NEAR(r.damping(2, 2), 3222.35, 0.03 * 3222.35);
 }
 
-TEST_F(FiniteDepthHemisphere, RefusesZeroFrequencyAndTheSeabedInsideTheBody) {
+// ω = 0 in finite depth is the rigid-lid problem with the seabed, its Green function without the
+// divergent constant (finite_depth_green.hpp). As h grows it must become the deep-water ω = 0:
+// within 1 % 200 radii above the seabed, the difference falling like 1/h (measured: A33 3.6 %,
+// 0.37 %, 0.037 % at h = 20a, 200a, 2000a).
+TEST_F(FiniteDepthHemisphere, ZeroFrequencyTendsToDeepWaterAsDepthGrows) {
   bemgen::Problem zero;
   zero.kind = bemgen::Problem::Kind::Zero;
-  EXPECT_THROW(solver(5.0).solve(zero), meshes::InputError);
+  const auto deep = solver(std::numeric_limits<double>::infinity()).solve(zero).added_mass;
+  std::vector<double> heave_errors;
+  for (double depth : {20.0, 200.0, 2000.0}) {
+    const auto finite = solver(depth).solve(zero);
+    EXPECT_EQ(finite.damping.norm(), 0.0);
+    heave_errors.push_back(std::abs(finite.added_mass(2, 2) / deep(2, 2) - 1.0));
+    if (depth < 200.0) continue;
+    for (int i : {0, 2, 4}) {
+      EXPECT_NEAR(finite.added_mass(i, i), deep(i, i), 0.01 * deep(i, i)) << "h " << depth << " mode " << i;
+    }
+  }
+  std::printf("A33(0) in depth 20, 200, 2000 m against deep water: %.2e %.2e %.2e\n", heave_errors[0], heave_errors[1],
+              heave_errors[2]);
+  EXPECT_LT(heave_errors[2], 0.2 * heave_errors[1]);
+  EXPECT_LT(heave_errors[1], 0.2 * heave_errors[0]);
+}
+
+// The second route: the finite-frequency solution at small ω, where the heave added mass grows like
+// the dropped constant: A33(ω) − A33(0) = (ρ A_wp²/(2πh)) (ln(2/(k₀h)) − γ) + O(k₀h) (the
+// propagating mode's Y₀(k₀R) for small k₀R, its source strength the body's flux A_wp). The
+// hemisphere one radius above the seabed (h = 2a).
+TEST_F(FiniteDepthHemisphere, ZeroFrequencyIsTheSmallFrequencyLimitLessItsLogarithm) {
+  const double depth = 2.0, rho = substructure_->water.density;
+  const auto shallow = solver(depth);
+  bemgen::Problem zero;
+  zero.kind = bemgen::Problem::Kind::Zero;
+  const auto limit = shallow.solve(zero).added_mass;
+  const double waterplane = meshes::compute_hydrostatics(mesh_->expanded(), Eigen::Vector3d::Zero()).waterplane_area;
+  std::vector<double> errors;
+  for (double Kh : {1e-2, 1e-3}) {
+    const auto r = at(shallow, Kh / depth);
+    const double k0 = bemgen::finite_depth_wavenumber(Kh / depth, depth);
+    const double logarithm =
+        rho * waterplane * waterplane / (2.0 * kPi * depth) * (std::log(2.0 / (k0 * depth)) - std::numbers::egamma);
+    errors.push_back(std::abs(r.added_mass(2, 2) - logarithm - limit(2, 2)) / limit(2, 2));
+    // Surge and pitch carry no flux: their limits are finite.
+    for (int i : {0, 4}) EXPECT_NEAR(r.added_mass(i, i), limit(i, i), 0.01 * limit(i, i)) << "Kh " << Kh;
+  }
+  std::printf("A33(omega) less the logarithm against A33(0), Kh = 1e-2, 1e-3: %.2e %.2e\n", errors[0], errors[1]);
+  EXPECT_LT(errors[1], 2e-3);
+  EXPECT_LT(errors[1], errors[0]);
+}
+
+TEST_F(FiniteDepthHemisphere, RefusesTheSeabedInsideTheBody) {
   EXPECT_THROW(solver(0.5), meshes::InputError);  // the hemisphere reaches z = −1
   EXPECT_THROW(solver(0.0), meshes::InputError);
 }

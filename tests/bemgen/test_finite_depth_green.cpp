@@ -77,7 +77,7 @@ std::vector<double> depths(double h) { return {-1e-3 * h, -0.05 * h, -0.3 * h, -
 TEST(FiniteDepthGreen, NearAndFarRepresentationsAgree) {
   const double h = 10.0;
   double worst = 0.0;
-  for (double Kh : {0.02, 0.4, 1.0, 3.0, 12.0, kInf}) {
+  for (double Kh : {0.0, 0.02, 0.4, 1.0, 3.0, 12.0, kInf}) {
     const FiniteDepthGreen g(Kh / h, h);
     for (double R : {0.3 * h, 0.5 * h, 0.9 * h, 1.7 * h}) {
       for (double z : depths(h)) {
@@ -139,9 +139,33 @@ TEST(FiniteDepthGreen, TendsToDeepWaterAsDepthGrows) {
   }
 }
 
+TEST(FiniteDepthGreen, ZeroFrequencyIsTheLimitLessTheDivergentConstant) {
+  // As K → 0, G + (2/h)(ln(k₀h/2) + γ) + iπ/h → G₀ (John's series at small K, against the K = 0
+  // function): the propagating mode's −(π/h)(Y₀(k₀R) + iJ₀(k₀R)) expanded for small k₀R. The rest
+  // vanishes like Kh.
+  const double h = 10.0, gamma = std::numbers::egamma;
+  const FiniteDepthGreen zero(0.0, h);
+  EXPECT_EQ(zero.image_sign(), 1.0);
+  const std::pair<Vector3d, Vector3d> pairs[] = {{{2.0, 1.0, -0.5}, {0.0, 0.0, -3.0}},
+                                                 {{6.0, -3.0, -9.9}, {0.0, 0.0, -0.1}},
+                                                 {{25.0, 4.0, -5.0}, {0.0, 0.0, -5.0}}};
+  for (const auto& [x, xi] : pairs) {
+    const auto limit = zero.far_field(x, xi);
+    std::vector<double> errors;
+    for (double Kh : {1e-3, 1e-4, 1e-5}) {
+      const FiniteDepthGreen g(Kh / h, h);
+      auto t = g.far_field(x, xi);
+      t.value += 2.0 / h * (std::log(g.wavenumber() * h / 2.0) + gamma) + Complex(0.0, kPi / h);
+      errors.push_back(difference(t, limit) / size(limit));
+    }
+    EXPECT_LT(errors[2], 2e-4) << x.transpose();
+    EXPECT_LT(errors[2], 0.02 * errors[0]) << x.transpose();  // ~ Kh
+  }
+}
+
 TEST(FiniteDepthGreen, SatisfiesTheSeabedAndFreeSurfaceConditions) {
   const double h = 10.0;
-  for (double Kh : {0.05, 1.0, 4.0, 25.0, kInf}) {
+  for (double Kh : {0.0, 0.05, 1.0, 4.0, 25.0, kInf}) {
     const double K = Kh / h;
     const FiniteDepthGreen g(K, h);
     for (double R : {0.7, 3.0, 8.0, 22.0}) {
@@ -150,7 +174,7 @@ TEST(FiniteDepthGreen, SatisfiesTheSeabedAndFreeSurfaceConditions) {
         const auto bottom = total(g, {R, 0.0, -h}, xi, h), top = total(g, {0.0, R, 0.0}, xi, h);
         const double scale = size(bottom) + size(top);
         EXPECT_LT(std::abs(bottom.gradient.z()), 1e-8 * scale) << "Kh " << Kh << " R " << R << " zeta " << zeta;
-        // φ_z = Kφ at z = 0 (φ = 0 for ω = ∞).
+        // φ_z = Kφ at z = 0 (φ_z = 0 for ω = 0, φ = 0 for ω = ∞).
         const Complex surface = std::isinf(K) ? top.value : top.gradient.z() - K * top.value;
         EXPECT_LT(std::abs(surface), 1e-8 * scale * (std::isinf(K) ? 1.0 : 1.0 + K))
             << "Kh " << Kh << " R " << R << " zeta " << zeta;
@@ -161,7 +185,7 @@ TEST(FiniteDepthGreen, SatisfiesTheSeabedAndFreeSurfaceConditions) {
 
 TEST(FiniteDepthGreen, GradientIsTheDerivativeOfTheValueAndGIsReciprocal) {
   const double h = 12.0;
-  for (double Kh : {0.3, 2.0, 15.0, kInf}) {
+  for (double Kh : {0.0, 0.3, 2.0, 15.0, kInf}) {
     const FiniteDepthGreen g(Kh / h, h);
     const std::pair<Vector3d, Vector3d> pairs[] = {{{1.0, 0.5, -0.6}, {0.0, -0.3, -2.0}},
                                                    {{4.0, 3.0, -11.0}, {0.0, 0.0, -10.5}},
@@ -202,7 +226,7 @@ TEST(FiniteDepthGreen, FastTermMatchesTheDirectRepresentations) {
     if (u < 0.4) return h * (0.5 + 4.0 * unit(random));           // far
     return 0.5 * h * unit(random);
   };
-  for (double Kh : {0.01, 0.2, 1.0, 2.5, 6.0, 20.0, 200.0, kInf}) {
+  for (double Kh : {0.0, 0.01, 0.2, 1.0, 2.5, 6.0, 20.0, 200.0, kInf}) {
     const FiniteDepthGreen g(Kh / h, h);
     double worst_value = 0.0, worst_gradient = 0.0;
     for (int sample = 0; sample < 1500; ++sample) {

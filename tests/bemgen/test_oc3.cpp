@@ -28,6 +28,7 @@ struct WamitRun {
   std::map<std::pair<int, int>, Curve> added_mass, damping;  // .1: PER I J Ā B̄
   std::map<int, Curve> excitation;                           // .3 at β = 0: |X̄|
   Eigen::MatrixXd stiffness;                                 // .hst: C̄
+  Eigen::MatrixXd zero_frequency;                            // .1 at PER = −1: Ā(0)
 };
 
 // The six rigid modes' curves at the finite periods (the limits left out), from the files as read.
@@ -48,6 +49,7 @@ WamitRun curves(const test::WamitFiles& files) {
     for (int i = 1; i <= 6; ++i) run.excitation[i][2.0 * kPi / period] = std::abs(x(i - 1));
   }
   run.stiffness = files.stiffness;
+  run.zero_frequency = files.added_mass.at(-1.0);
   return run;
 }
 
@@ -163,6 +165,23 @@ TEST_F(Oc3, RadiationAndExcitationMatchWamitWithinThreePercent) {
                   0.003 * std::abs(r.excitation(i, 0)))
           << i;
     }
+  }
+}
+
+// ω = 0 in 320 m (WAMIT's PER = −1): the rigid-lid problem with the seabed, without the divergent
+// constant of the Green function (finite_depth_green.hpp). WAMIT's A33(0) = 244.21 lies 0.75 below
+// its A33 at 0.05 rad/s, as the dropped (A_wp²/(2πh))(ln(2/(k₀h)) − γ) = 0.742 predicts.
+// Measured: A11 +1.33 %, A33 +0.28 %, A55 +1.30 %, A15 +1.32 %, the offsets of the finite frequencies.
+TEST_F(Oc3, ZeroFrequencyLimitMatchesWamit) {
+  bemgen::Problem zero;
+  zero.kind = bemgen::Problem::Kind::Zero;
+  const auto r = finite_depth_->solve(zero);
+  const double rho = substructure_->water.density;
+  for (const auto& [i, j] : {std::pair{1, 1}, std::pair{3, 3}, std::pair{5, 5}, std::pair{1, 5}}) {
+    const double reference = wamit_->zero_frequency(i - 1, j - 1);
+    std::printf("A%d%d(0): bemgen %.5g, WAMIT %.5g (%+.2f %%)\n", i, j, r.added_mass(i - 1, j - 1) / rho, reference,
+                100.0 * (r.added_mass(i - 1, j - 1) / rho / reference - 1.0));
+    EXPECT_NEAR(r.added_mass(i - 1, j - 1) / rho, reference, 0.02 * std::abs(reference)) << "A" << i << j << "(0)";
   }
 }
 

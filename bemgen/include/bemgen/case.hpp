@@ -5,7 +5,7 @@
 //   mesh: windwec.gdf                   # .tags beside it
 //   modes: rigid                        # rigid | per-component-rigid | <file>.modes
 //   frequencies: {omega: {start: 0.05, stop: 3.0, step: 0.05}}   # or {omega: [..]} or {period: [..]}
-//   include_limits: true                # also ω = 0 (deep water only) and ω = ∞
+//   include_limits: true                # also ω = 0 and ω = ∞ (in finite depth ω = 0 as WAMIT: finite_depth_green.hpp)
 //   headings_deg: [0, 30]
 //   irregular_frequencies: lid          # lid (interior lid on the waterplane, lid.hpp) | none
 //   reference_length: 1.0               # WAMIT ULEN, m

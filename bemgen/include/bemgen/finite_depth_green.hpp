@@ -20,8 +20,14 @@
 // the PV integral is L(R, s) + J(R, d), each tabulated once per frequency on Chebyshev patches in
 // (R², s) and (R², d²) (both even in R, J even in d) from one wavenumber rule shared by all nodes.
 // ω = ∞ (K = ∞): φ = 0 on the free surface, G = 1/r − 1/r₁ + 1/r₂ + W with the integrand
-// −E(k) J₀/(1 + e^{−2kh}) and kₙ = (n − ½)π/h, Nₙ = 1/h. ω = 0 has no finite limit in finite depth
-// (G grows like (2/h) ln(1/k₀)), so it is not offered.
+// −E(k) J₀/(1 + e^{−2kh}) and kₙ = (n − ½)π/h, Nₙ = 1/h.
+// ω = 0 (K = 0): ∂φ/∂z = 0 on the free surface and the seabed. G has no limit: it grows like
+// −(2/h)(ln(k₀h/2) + γ) − iπ/h. What is left without that constant (as WAMIT's PER = −1 in finite
+// depth, tests) is G₀ = −(2/h) ln(R/h) + (4/h) Σₙ cos nπ(z+h)/h cos nπ(ζ+h)/h K₀(nπR/h), kₙ = nπ/h.
+// Its near form is the integral of E(k) J₀/(1 − e^{−2kh}), less the deep-water part, and
+// regularised at k = 0 (finite_depth_green.cpp). The added mass that follows differs from the
+// finite-frequency one by (ρ/(2πh)) Q_i Q_j (ln(2/(k₀h)) − γ) + o(1), Q the flux ∬ n_i dS (heave:
+// the waterplane area).
 #pragma once
 
 #include <memory>
@@ -46,10 +52,10 @@ class FiniteDepthTable;
 
 class FiniteDepthGreen {
  public:
-  /// K = ω²/g > 0, or +infinity for the ω = ∞ limit; depth h > 0 (m).
+  /// K = ω²/g > 0, 0 for the ω = 0 limit (G₀ above) or +infinity for the ω = ∞ limit; depth h > 0 (m).
   FiniteDepthGreen(double K, double depth);
 
-  double wavenumber() const { return k0_; }  ///< k₀ (infinite for K = ∞)
+  double wavenumber() const { return k0_; }  ///< k₀ (0 for K = 0, infinite for K = ∞)
   /// The sign of 1/r₁ in G: +1, or −1 for K = ∞.
   double image_sign() const { return infinite_ ? -1.0 : 1.0; }
 
@@ -71,9 +77,11 @@ class FiniteDepthGreen {
                                        bool tabulated_bessel) const;
   /// Adds Re of the deep-water wave term (the deep-water integrand's PV integral less 1/r₁).
   void add_deep_water_part(FiniteDepthTerm& t, const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double R) const;
+  /// 0 < K < ∞: the pole at k₀, its residue and the deep-water part.
+  bool has_propagating_mode() const { return !infinite_ && !zero_frequency_; }
 
   double K_, h_, k0_ = 0.0;
-  bool infinite_;
+  bool infinite_, zero_frequency_;
   double pole_factor_ = 0.0;                       ///< A = (k₀ + K)/Δ'(k₀)
   std::vector<double> evanescent_, norms_;         ///< kₙ and Nₙ
   std::shared_ptr<const FiniteDepthTable> table_;  ///< L and J of the near form (shared by copies)

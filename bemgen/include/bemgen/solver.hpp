@@ -65,7 +65,8 @@ struct BemBody {
 /// lid inside every waterline (interior_lid in lid.hpp).
 BemBody make_body(const meshes::PanelMesh& mesh, const std::vector<Mode>& modes, bool interior_lid = false);
 
-/// ω = 0 and ω = ∞ are limits (free surface φ_z = 0, resp. φ = 0); otherwise a finite frequency.
+/// ω = 0 and ω = ∞ are limits (free surface φ_z = 0, resp. φ = 0; in finite depth ω = 0 without the
+/// Green function's divergent constant, as WAMIT); otherwise a finite frequency.
 struct Problem {
   enum class Kind { Finite, Zero, Infinite };
   Kind kind = Kind::Finite;
