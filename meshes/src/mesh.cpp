@@ -42,6 +42,14 @@ void PanelMesh::for_each_triangle(
 void PanelMesh::append(const PanelMesh& other) {
   const int vertex_offset = static_cast<int>(vertices.size());
   const int component_offset = component_count();
+  for (int axis : {0, 1}) {
+    auto& map = mirror_components[std::size_t(axis)];
+    if (map.empty() && other.mirror_components[std::size_t(axis)].empty()) continue;
+    if (map.empty()) {
+      for (int c = 0; c < component_offset; ++c) map.push_back(c);
+    }
+    for (int c = 0; c < other.component_count(); ++c) map.push_back(other.mirror_of(c, axis) + component_offset);
+  }
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
   for (auto p : other.panels) {
     for (int& v : p.vertex) {
@@ -57,6 +65,7 @@ PanelMesh PanelMesh::select(const std::function<bool(std::size_t)>& keep) const 
   PanelMesh part;
   part.component_names = component_names;
   part.symmetry = symmetry;
+  part.mirror_components = mirror_components;
   std::vector<int> renumber(vertices.size(), -1);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     if (!keep(i)) continue;
@@ -77,6 +86,7 @@ PanelMesh PanelMesh::select(const std::function<bool(std::size_t)>& keep) const 
 PanelMesh PanelMesh::component(int index) const {
   PanelMesh part = select([&](std::size_t i) { return panels[i].component == index; });
   part.component_names = {component_names.at(index)};
+  part.mirror_components = {};
   for (auto& p : part.panels) p.component = 0;
   return part;
 }
@@ -89,6 +99,7 @@ PanelMesh PanelMesh::expanded() const {
     for (auto& v : image.vertices) v[axis] = -v[axis];
     // A reflection reverses the orientation; reversing the vertex order restores the outward normal.
     for (auto& p : image.panels) {
+      p.component = whole.mirror_of(p.component, axis);
       if (p.is_triangle()) {
         std::swap(p.vertex[1], p.vertex[2]);
       } else {

@@ -73,8 +73,8 @@ void read_tags(const std::filesystem::path& path, PanelMesh& mesh) {
     }
     reader.fail(line, "unexpected end of file");
   };
-  auto counted = [&](const std::string& word) {
-    std::istringstream in(next_line());
+  auto counted = [&](const std::string& word, const std::string& text) {
+    std::istringstream in(text);
     std::string key;
     long count = -1;
     if (!(in >> key >> count) || key != word || count < 0) {
@@ -82,7 +82,7 @@ void read_tags(const std::filesystem::path& path, PanelMesh& mesh) {
     }
     return static_cast<std::size_t>(count);
   };
-  const auto components = counted("components");
+  const auto components = counted("components", next_line());
   std::vector<std::string> names;
   for (std::size_t i = 0; i < components; ++i) {
     std::istringstream in(next_line());
@@ -90,7 +90,32 @@ void read_tags(const std::filesystem::path& path, PanelMesh& mesh) {
     in >> name;
     names.push_back(name);
   }
-  const auto panels = counted("panels");
+  // Optional: "mirror yz|xz" and each component's mirror image under that plane (1-based).
+  std::string text = next_line();
+  for (; text.rfind("mirror", 0) == 0; text = next_line()) {
+    std::istringstream in(text);
+    std::string word, plane;
+    in >> word >> plane;
+    if (plane != "yz" && plane != "xz") reader.fail(line - 1, "expected 'mirror yz' or 'mirror xz'");
+    auto& map = mesh.mirror_components[plane == "yz" ? 0 : 1];
+    map.clear();
+    for (int index = 0; in >> index;) {
+      if (index < 1 || index > static_cast<int>(components)) {
+        reader.fail(line - 1, fmt::format("mirror component {} is outside 1..{}", index, components));
+      }
+      map.push_back(index - 1);
+    }
+    if (!in.eof() || map.size() != components) {
+      reader.fail(line - 1, fmt::format("expected 'mirror {}' and {} component indices", plane, components));
+    }
+    for (std::size_t c = 0; c < components; ++c) {
+      if (map[std::size_t(map[c])] != int(c)) {
+        reader.fail(line - 1, fmt::format("mirror {}: component {} mirrors onto {}, which does not mirror back onto it",
+                                          plane, c + 1, map[c] + 1));
+      }
+    }
+  }
+  const auto panels = counted("panels", text);
   if (panels != mesh.panel_count()) {
     reader.fail(line - 1, fmt::format("names {} panels but the mesh has {}", panels, mesh.panel_count()));
   }
@@ -146,6 +171,12 @@ void write_tags(std::ostream& out, const PanelMesh& mesh) {
   fmt::print(out, "# meshes tags v1: the component of every panel of the mesh beside this file\n");
   fmt::print(out, "components {}\n", mesh.component_count());
   for (const auto& name : mesh.component_names) fmt::print(out, "{}\n", name);
+  for (int axis : {0, 1}) {
+    if (mesh.mirror_components[std::size_t(axis)].empty()) continue;
+    fmt::print(out, "mirror {}", axis == 0 ? "yz" : "xz");
+    for (int c : mesh.mirror_components[std::size_t(axis)]) fmt::print(out, " {}", c + 1);
+    fmt::print(out, "\n");
+  }
   fmt::print(out, "panels {}\n", mesh.panel_count());
   for (const auto& p : mesh.panels) fmt::print(out, "{}\n", p.component + 1);
 }

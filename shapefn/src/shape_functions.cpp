@@ -23,6 +23,14 @@ meshes::PanelMesh match_components(const meshes::PanelMesh& mesh, const meshes::
   meshes::PanelMesh matched = mesh;
   matched.component_names.clear();
   for (const auto& c : s.components) matched.component_names.push_back(c.name);
+  for (int axis : {0, 1}) {
+    auto& map = matched.mirror_components[std::size_t(axis)];
+    if (map.empty()) continue;
+    std::vector<int> renumbered(s.components.size());
+    for (std::size_t c = 0; c < s.components.size(); ++c) renumbered[c] = int(c);
+    for (std::size_t k = 0; k < map.size(); ++k) renumbered[std::size_t(index_of[k])] = index_of[std::size_t(map[k])];
+    map = std::move(renumbered);
+  }
   std::vector<int> panels(s.components.size(), 0);
   for (auto& p : matched.panels) {
     p.component = index_of[p.component];

@@ -51,7 +51,7 @@ TEST(Generalized, EqualsTransformedMultiBody) {
 namespace {
 
 // Solving the symmetric and antisymmetric sub-problems of a reduced mesh gives what the whole mesh
-// gives, to round-off (issue #4: 1e-8), for the quarter hemisphere and the half WindWEC.
+// gives, to round-off (issue #4: 1e-8), for the quarter hemisphere, the half WindWEC and three columns.
 void expect_symmetric_solve_equals_whole(const meshes::Substructure& s, const std::vector<bemgen::Mode>& modes,
                                          int expected_planes) {
   const auto built = meshes::build_mesh(s);
@@ -93,6 +93,24 @@ TEST(Symmetry, HalfWindWecWithItsHingeEqualsWhole) {
     modes.push_back({m.name, m.kind == shapefn::ModeKind::Translation, m.component, m.point, m.axis});
   }
   expect_symmetric_solve_equals_whole(s, modes, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// Issue #19: a mirror pair of components (three columns at 60°, 180°, 300°, in 200 m) keeps the xz
+// plane. Rigid modes of the whole body use it; per-component rigid modes of the pair map onto each
+// other, so bemgen solves the whole mesh, expanded with each image in its own component.
+TEST(Symmetry, HalfOfThreeColumnsEqualsWhole) {
+  const auto s = test::substructure_from(test::three_columns_yaml());
+  expect_symmetric_solve_equals_whole(s, bemgen::rigid_modes(s.reference_point), 2);
+  std::vector<bemgen::Mode> per_component;
+  for (int c = 0; c < 3; ++c) {
+    for (const auto& m : bemgen::rigid_modes(s.reference_point, c, s.components[std::size_t(c)].name + "_"))
+      per_component.push_back(m);
+  }
+  expect_symmetric_solve_equals_whole(s, per_component, 1);
 }
 
 }  // namespace

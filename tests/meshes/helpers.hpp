@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,23 @@ inline meshes::Substructure substructure_from(const std::string& yaml) {
 inline meshes::Substructure single(const std::string& geometry, double panel_size, const std::string& extra = "") {
   return substructure_from("name: t\nwater: {depth: inf}\ncomponents:\n  - name: body\n    geometry: " + geometry +
                            "\n    panel_size: " + std::to_string(panel_size) + "\n" + extra);
+}
+
+/// Issue #19's layout in 200 m of water: three columns (radius 3 m, draft 10 m) at 15 m from the
+/// axis at 60°, 180° and 300°, one component each (the first and last mirror images about xz).
+inline std::string three_columns_yaml() {
+  std::string yaml = "name: three-columns\nwater: {depth: 200}\nsymmetry: auto\ncomponents:\n";
+  const char* names[] = {"column_60", "column_180", "column_300"};
+  const double angles[] = {60.0, 180.0, 300.0};
+  for (int k = 0; k < 3; ++k) {
+    const double a = angles[k] * 3.141592653589793 / 180.0;
+    char position[96];
+    std::snprintf(position, sizeof position, "[%.17g, %.17g, 0]", 15.0 * std::cos(a), 15.0 * std::sin(a));
+    yaml += std::string("  - name: ") + names[k] +
+            "\n    geometry: {type: cylinder, radius: 3, z_top: 4, z_bottom: -10}\n    position: " + position +
+            "\n    panel_size: 2.0\n    waterline_panel_size: 1.2\n";
+  }
+  return yaml;
 }
 
 /// `text` with the first `from` replaced by `to` (a test failure when there is none).

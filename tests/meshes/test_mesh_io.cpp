@@ -103,6 +103,24 @@ TEST(MeshIo, TagsThatDoNotMatchTheMeshAreRejected) {
   std::ofstream(dir / "m.gdf") << "title\n1.0 9.81\n0 0\n1\n0 0 -1  1 0 -1  1 1 -1  0 1 -1\n";
   std::ofstream(dir / "m.tags") << "# meshes tags v1\ncomponents 1\nbody\npanels 3\n1\n1\n1\n";
   EXPECT_THROW(meshes::read_gdf(dir / "m.gdf"), meshes::InputError);
+  // The mirror images of a stored half: the plane, one image per component, each mirroring back.
+  const std::pair<const char*, const char*> bad_mirrors[] = {
+      {"mirror xy 1 2 3", "m.tags:6: expected 'mirror yz' or 'mirror xz'"},
+      {"mirror xz 1 2", "m.tags:6: expected 'mirror xz' and 3 component indices"},
+      {"mirror xz 3 2 4", "m.tags:6: mirror component 4 is outside 1..3"},
+      {"mirror xz 2 3 1", "m.tags:6: mirror xz: component 1 mirrors onto 2, which does not mirror back onto it"},
+  };
+  for (const auto& [line, message] : bad_mirrors) {
+    std::ofstream(dir / "m.tags") << "# meshes tags v1\ncomponents 3\na\nb\nc\n" << line << "\npanels 1\n1\n";
+    try {
+      meshes::read_gdf(dir / "m.gdf");
+      ADD_FAILURE() << line;
+    } catch (const meshes::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  std::ofstream(dir / "m.tags") << "# meshes tags v1\ncomponents 3\na\nb\nc\nmirror xz 3 2 1\npanels 1\n1\n";
+  EXPECT_EQ(meshes::read_gdf(dir / "m.gdf").mirror_components[1], (std::vector<int>{2, 1, 0}));
 }
 
 TEST(MeshIo, UnknownOutputFormatIsAnError) {

@@ -40,9 +40,17 @@ class PanelMesh {
   std::vector<Panel> panels;
   std::vector<std::string> component_names;
   SymmetryPlanes symmetry;  ///< planes the stored panels are reduced by; none for a whole mesh
+  /// Per plane (index 0: yz, x → −x; 1: xz, y → −y) the component that each component's mirror
+  /// image belongs to (two columns mirroring each other); empty when each is its own image.
+  std::array<std::vector<int>, 2> mirror_components;
 
   std::size_t panel_count() const { return panels.size(); }
   int component_count() const { return static_cast<int>(component_names.size()); }
+  /// The component of the mirror image of a panel of `component` about the plane normal to `axis`.
+  int mirror_of(int component, int axis) const {
+    const auto& map = mirror_components[std::size_t(axis)];
+    return map.empty() ? component : map[std::size_t(component)];
+  }
   PanelGeometry geometry(std::size_t panel) const;
   Eigen::Vector3d vertex(std::size_t panel, int corner) const { return vertices[panels[panel].vertex[corner]]; }
   /// Calls `visit(a, b, c)` for each flat triangle of `panel` (a quad gives two).
@@ -55,7 +63,8 @@ class PanelMesh {
   PanelMesh select(const std::function<bool(std::size_t)>& keep) const;
   /// The mesh of one component (vertices renumbered).
   PanelMesh component(int index) const;
-  /// The whole mesh, the stored panels mirrored about every plane in `symmetry`.
+  /// The whole mesh, the stored panels mirrored about every plane in `symmetry`, each image in the
+  /// component mirror_of names.
   PanelMesh expanded() const;
   /// Merges vertices closer than `tolerance` (metres); panels that collapse are dropped.
   void weld(double tolerance = 1e-9);

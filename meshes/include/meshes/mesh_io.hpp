@@ -3,7 +3,9 @@
 //
 // .gdf (WAMIT): title line; "ULEN GRAV"; "ISX ISY"; NPAN; then 4 vertices (x y z) per panel,
 // counterclockwise seen from the water (normal out of the body). A triangle repeats a vertex.
-// .tags: "# meshes tags v1", "components <N>", N names, "panels <NP>", then NP 1-based indices.
+// .tags: "# meshes tags v1", "components <N>", N names, for a stored half or quarter in which a
+// component mirrors onto another one "mirror yz|xz" and the N components' images, "panels <NP>",
+// then NP 1-based indices.
 #pragma once
 
 #include <filesystem>
