@@ -20,7 +20,7 @@ components:
     panel_size: 1.0
 YAML
 for example in examples/windwec/substructure-pitching.yaml examples/oc3/substructure.yaml \
-               examples/hemisphere/substructure.yaml "$out/oc3-cad.yaml"; do
+               examples/hemisphere/substructure.yaml "$out/oc3-cad.yaml" examples/oc4semi/substructure.yaml; do
   times=()
   for ((i = 0; i < runs; i++)); do
     start=$(date +%s.%N)

@@ -19,6 +19,11 @@ PanelMesh panel_component(const Component& component) {
   if (const auto* file = std::get_if<FileGeometry>(&component.geometry)) {
     return panel_file_component(*file, component);
   }
+  if (const auto* members = std::get_if<MembersGeometry>(&component.geometry)) {
+    PanelMesh mesh = panel_members_component(*members, component);
+    mesh.component_names = {component.name};
+    return mesh;
+  }
   return panel_primitive(component);
 }
 

@@ -2,6 +2,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -11,10 +12,13 @@
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
+#include <functional>
 #include <map>
+#include <set>
 
 #include "meshes/cad.hpp"
 #include "meshes/error.hpp"
+#include "meshes/primitives.hpp"
 
 namespace meshes {
 
@@ -36,6 +40,15 @@ double signed_volume(const SurfaceMesh& mesh, const std::vector<SurfaceMesh::Fac
   }
   return volume;
 }
+
+/// How wetted_panels remeshes: the edge length at a point; optionally where vertices go back to,
+/// and the vertices of faces to keep as they are.
+struct Remeshing {
+  std::function<double(const Eigen::Vector3d&)> target_size;
+  std::function<Eigen::Vector3d(const Eigen::Vector3d&)> projection;
+  std::function<bool(const Eigen::Vector3d&)> kept_vertex;
+};
+PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std::string& label, double tolerance);
 
 }  // namespace
 
@@ -68,15 +81,29 @@ PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settin
     }
   }
 
+  return wetted_panels(mesh, {[&](const Eigen::Vector3d&) { return settings.panel_size; }, {}, {}}, settings.label,
+                       tolerance);
+}
+
+namespace {
+
+// The closed surface `mesh` clipped at z = 0, each shell oriented outward, and remeshed
+// isotropically: each face's patch to the edge length the target size gives at its centroid
+// (largest first; the faces of one size are one patch). Sharp edges and the waterline stay where
+// they are (split, never moved off). The remesher puts vertices back on the input surface, or where
+// the projection says when given. A face whose vertices, and those of the faces around them, are
+// all kept vertices is left as it is. Vertices within `tolerance` of z = 0 are put on it.
+PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std::string& label, double tolerance) {
+  const auto& [target_size, projection, kept_vertex] = remeshing;
   try {
     PMP::clip(mesh, Kernel::Plane_3(0.0, 0.0, 1.0, 0.0), CGAL::parameters::clip_volume(false));
   } catch (const std::exception& e) {
-    throw GeometryError(fmt::format("{}: clipping at the waterline failed ({}); is the mesh self-intersecting?",
-                                    settings.label, e.what()));
+    throw GeometryError(
+        fmt::format("{}: clipping at the waterline failed ({}); is the mesh self-intersecting?", label, e.what()));
   }
   mesh.collect_garbage();
   if (mesh.number_of_faces() == 0) {
-    throw GeometryError(fmt::format("{}: the mesh has no part below the waterline (z < 0)", settings.label));
+    throw GeometryError(fmt::format("{}: the mesh has no part below the waterline (z < 0)", label));
   }
 
   // Orient every connected shell outward: its signed volume with the waterplane must be positive.
@@ -88,14 +115,71 @@ PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settin
     if (signed_volume(mesh, faces) < 0.0) PMP::reverse_face_orientations(faces, mesh);
   }
 
-  // Remesh; sharp edges and the waterline stay where they are (split, never moved off).
   auto feature = mesh.add_property_map<SurfaceMesh::Edge_index, bool>("e:feature", false).first;
   PMP::detect_sharp_edges(mesh, 60.0, feature);
+  const auto seam = mesh.property_map<SurfaceMesh::Edge_index, bool>("e:seam");
   for (auto e : mesh.edges()) {
-    if (mesh.is_border(e)) feature[e] = true;
+    if (mesh.is_border(e) || (seam.second && seam.first[e])) feature[e] = true;
   }
-  PMP::isotropic_remeshing(mesh.faces(), settings.panel_size, mesh,
-                           CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(feature));
+  const auto size_at = [&](SurfaceMesh::Face_index f) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (auto v : vertices_around_face(mesh.halfedge(f), mesh)) {
+      const auto& p = mesh.point(v);
+      centroid += Eigen::Vector3d(p.x(), p.y(), p.z()) / 3.0;
+    }
+    return target_size(centroid);
+  };
+  // New faces (remeshed, or split off a kept face by its neighbour's remeshing) are remeshed.
+  auto remeshed = mesh.add_property_map<SurfaceMesh::Face_index, bool>("f:remeshed", true).first;
+  if (kept_vertex) {
+    const auto kept = [&](SurfaceMesh::Vertex_index v) {
+      const auto& p = mesh.point(v);
+      return kept_vertex(Eigen::Vector3d(p.x(), p.y(), p.z()));
+    };
+    for (auto f : mesh.faces()) {
+      bool keep = true;
+      for (auto v : vertices_around_face(mesh.halfedge(f), mesh)) {
+        for (auto g : faces_around_target(mesh.halfedge(v), mesh)) {
+          if (g == SurfaceMesh::null_face()) continue;
+          for (auto w : vertices_around_face(mesh.halfedge(g), mesh)) keep = keep && kept(w);
+        }
+      }
+      remeshed[f] = !keep;
+    }
+  }
+  std::set<double, std::greater<>> sizes;
+  for (auto f : mesh.faces()) {
+    if (remeshed[f]) sizes.insert(size_at(f));
+  }
+  for (double size : sizes) {
+    // The faces of this size now (an earlier patch's remeshing replaced some of them).
+    std::vector<SurfaceMesh::Face_index> patch;
+    for (auto f : mesh.faces()) {
+      if (remeshed[f] && size_at(f) == size) patch.push_back(f);
+    }
+    if (patch.empty()) continue;
+    const auto parameters = CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(feature);
+    if (projection) {
+      const auto project = [&](SurfaceMesh::Vertex_index v) {
+        const auto& p = mesh.point(v);
+        const Eigen::Vector3d q = projection(Eigen::Vector3d(p.x(), p.y(), p.z()));
+        return Point(q.x(), q.y(), q.z());
+      };
+      PMP::isotropic_remeshing(patch, size, mesh, parameters.projection_functor(project));
+    } else {
+      PMP::isotropic_remeshing(patch, size, mesh, parameters);
+    }
+  }
+  if (projection) {
+    // Collapses keep one end of a waterline edge where it was (on the clipped facets, inside the
+    // surface the projection describes): every waterline vertex goes onto that surface.
+    for (auto v : mesh.vertices()) {
+      if (!mesh.is_border(v)) continue;
+      const auto& p = mesh.point(v);
+      const Eigen::Vector3d q = projection(Eigen::Vector3d(p.x(), p.y(), p.z()));
+      mesh.point(v) = Point(q.x(), q.y(), q.z());
+    }
+  }
   mesh.collect_garbage();
 
   PanelMesh result;
@@ -116,6 +200,319 @@ PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settin
     if (corner == 3) result.panels.push_back(panel);
   }
   return result;
+}
+
+}  // namespace
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A member as a solid: its axis, length and radii (in the global frame).
+struct Solid {
+  Eigen::Vector3d from, axis;
+  double length, radius_from, radius_to;
+  std::string where;
+  double radius_at(double t) const { return radius_from + (radius_to - radius_from) * t / length; }
+  double largest_radius() const { return std::max(radius_from, radius_to); }
+  /// Axial coordinate and distance from the axis of x.
+  std::pair<double, double> local(const Eigen::Vector3d& x) const {
+    const double t = (x - from).dot(axis);
+    return {t, (x - from - t * axis).norm()};
+  }
+  /// Strictly inside, by `margin` (m).
+  bool contains(const Eigen::Vector3d& x, double margin) const {
+    const auto [t, rho] = local(x);
+    return t > margin && t < length - margin && rho < radius_at(t) - margin;
+  }
+  /// Distance to the surface (the lateral surface measured radially; the caps axially).
+  double distance(const Eigen::Vector3d& x) const {
+    const auto [t, rho] = local(x);
+    const double clamped = std::clamp(t, 0.0, length);
+    const double lateral = std::hypot(rho - radius_at(clamped), t - clamped);
+    const double cap = std::min(std::abs(t), std::abs(t - length));
+    const double cap_reach = t < 0.5 * length ? radius_from : radius_to;
+    return rho <= cap_reach ? std::min(lateral, cap) : lateral;
+  }
+  /// x moved onto the surface of radii `scale` times the member's: radially onto the lateral
+  /// surface, or axially onto the nearer cap when that is nearer.
+  Eigen::Vector3d project(const Eigen::Vector3d& x, double scale) const {
+    const auto [t, rho] = local(x);
+    const double clamped = std::clamp(t, 0.0, length);
+    const Eigen::Vector3d centre = from + clamped * axis;
+    const Eigen::Vector3d radial =
+        rho > 1e-12 * length ? Eigen::Vector3d((x - from - t * axis) / rho) : axis.unitOrthogonal();
+    const double radius = scale * radius_at(clamped);
+    const double cap_t = t < 0.5 * length ? 0.0 : length;
+    const double cap_radius = scale * (cap_t == 0.0 ? radius_from : radius_to);
+    if (rho <= cap_radius && std::abs(t - cap_t) < std::abs(rho - radius)) {
+      return from + cap_t * axis + rho * radial;
+    }
+    return centre + radius * radial;
+  }
+  /// Points on the rim of the end at axial coordinate t (radius at t).
+  std::vector<Eigen::Vector3d> rim(double t, int count) const {
+    const Eigen::Vector3d u = axis.unitOrthogonal(), v = axis.cross(u);
+    std::vector<Eigen::Vector3d> points;
+    for (int k = 0; k < count; ++k) {
+      const double a = 2.0 * kPi * k / count;
+      points.push_back(from + t * axis + radius_at(t) * (std::cos(a) * u + std::sin(a) * v));
+    }
+    return points;
+  }
+};
+
+Solid solid_of(const Member& m, const Eigen::Vector3d& position) {
+  const Eigen::Vector3d from = m.from + position, to = m.to + position;
+  return {from, (to - from).normalized(), (to - from).norm(), 0.5 * m.diameter_from, 0.5 * m.diameter_to, m.where};
+}
+
+// HydroDyn splits a column where other members join it, and its joints lie on the surfaces they
+// meet: chains of collinear members of one diameter become one member, and an end that lies on or
+// in another member is carried into it (by up to half its radius, while its rim stays inside),
+// so that no two surfaces merely touch: corefinement wants crossings, not contacts.
+std::vector<Solid> prepared_solids(std::vector<Solid> solids, double tolerance) {
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < solids.size() && !merged; ++i) {
+      for (std::size_t j = 0; j < solids.size() && !merged; ++j) {
+        Solid &a = solids[i], &b = solids[j];
+        const Eigen::Vector3d a_end = a.from + a.length * a.axis, b_end = b.from + b.length * b.axis;
+        if (i == j || (a_end - b.from).norm() > tolerance || a.axis.dot(b.axis) < 0.0) continue;
+        if (std::abs(a.radius_from - a.radius_to) > tolerance || std::abs(b.radius_from - b.radius_to) > tolerance ||
+            std::abs(a.radius_to - b.radius_from) > tolerance)
+          continue;
+        // Collinear to 1e-3 of the radius (HydroDyn's decks round joints to 1e-5 m).
+        const Eigen::Vector3d off_axis = b_end - a.from - (b_end - a.from).dot(a.axis) * a.axis;
+        if (off_axis.norm() > 1e-3 * a.radius_to) continue;
+        a.axis = (b_end - a.from).normalized();
+        a.length = (b_end - a.from).norm();
+        solids.erase(solids.begin() + std::ptrdiff_t(j));
+        merged = true;
+      }
+    }
+  }
+  std::vector<Solid> extended = solids;
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    for (int end : {0, 1}) {
+      const Solid& s = solids[i];
+      const Eigen::Vector3d at = end == 0 ? s.from : Eigen::Vector3d(s.from + s.length * s.axis);
+      for (std::size_t j = 0; j < solids.size(); ++j) {
+        if (j == i || !(solids[j].distance(at) <= tolerance || solids[j].contains(at, 0.0))) continue;
+        const double radius = end == 0 ? s.radius_from : s.radius_to;
+        for (double step = 0.5 * radius; step > 0.05 * radius; step *= 0.5) {
+          Solid longer = s;
+          longer.length += step;
+          if (end == 0) longer.from -= step * s.axis;
+          // The extension keeps the end's radius (a tapered member is extended as a cylinder).
+          longer.radius_from = s.radius_from;
+          longer.radius_to = s.radius_to;
+          const double t = end == 0 ? 0.0 : longer.length;
+          bool inside = true;
+          for (const auto& p : longer.rim(t, 24)) inside = inside && solids[j].contains(p, 1e-3 * radius);
+          if (!inside) continue;
+          Solid& e = extended[i];
+          if (end == 0) {
+            e.from -= step * s.axis;
+          }
+          e.length += step;
+          // Keep the taper over the original length: the extension is a cylinder of the end radius,
+          // approximated by stretching the cone slightly (the part inside j is not wetted).
+          break;
+        }
+        break;
+      }
+    }
+  }
+  return extended;
+}
+
+// A closed triangulated frustum: `sides` around (each polygonal section of the exact area), rings
+// `spacing` apart at most, both ends closed by rings about `size` apart and a fan. The first
+// vertex of every ring lies in the vertical plane through the axis (x for a vertical member), so
+// that mirror-image members get mirror-image tessellations.
+SurfaceMesh frustum_mesh(const Solid& s, int sides, double size, double spacing) {
+  SurfaceMesh mesh;
+  const Eigen::Vector3d vertical = Eigen::Vector3d::UnitZ() - s.axis.z() * s.axis;
+  const Eigen::Vector3d u = vertical.norm() > 1e-6 ? Eigen::Vector3d(vertical.normalized()) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d v = s.axis.cross(u);
+  const double factor = equal_area_factor(sides);
+  const int rings = std::max(1, static_cast<int>(std::ceil(s.length / spacing)));
+  std::vector<std::vector<SurfaceMesh::Vertex_index>> ring(std::size_t(rings) + 1);
+  for (int k = 0; k <= rings; ++k) {
+    const double t = s.length * k / rings;
+    for (int j = 0; j < sides; ++j) {
+      const double a = 2.0 * kPi * j / sides;
+      const Eigen::Vector3d p = s.from + t * s.axis + factor * s.radius_at(t) * (std::cos(a) * u + std::sin(a) * v);
+      ring[std::size_t(k)].push_back(mesh.add_vertex(Point(p.x(), p.y(), p.z())));
+    }
+  }
+  const auto add = [&mesh](SurfaceMesh::Vertex_index a, SurfaceMesh::Vertex_index b, SurfaceMesh::Vertex_index c) {
+    mesh.add_face(a, b, c);
+  };
+  for (int k = 0; k < rings; ++k) {
+    for (int j = 0; j < sides; ++j) {
+      const auto a = ring[std::size_t(k)][std::size_t(j)], b = ring[std::size_t(k)][std::size_t((j + 1) % sides)];
+      const auto c = ring[std::size_t(k) + 1][std::size_t((j + 1) % sides)],
+                 d = ring[std::size_t(k) + 1][std::size_t(j)];
+      add(a, b, c);
+      add(a, c, d);
+    }
+  }
+  // Each end: concentric rings about `size` apart, then a fan about its centre.
+  for (int end : {0, 1}) {
+    const double t = end == 0 ? 0.0 : s.length;
+    const Eigen::Vector3d centre = s.from + t * s.axis;
+    std::vector<SurfaceMesh::Vertex_index> outer = ring[end == 0 ? 0 : std::size_t(rings)];
+    const double radius = factor * s.radius_at(t);
+    const int annuli = std::max(1, static_cast<int>(std::lround(radius / size)));
+    const auto triangle = [&](SurfaceMesh::Vertex_index a, SurfaceMesh::Vertex_index b, SurfaceMesh::Vertex_index c) {
+      if (end == 0) {
+        add(a, b, c);
+      } else {
+        add(a, c, b);
+      }
+    };
+    for (int q = annuli - 1; q >= 0; --q) {
+      std::vector<SurfaceMesh::Vertex_index> inner;
+      if (q == 0) {
+        inner.assign(std::size_t(sides), mesh.add_vertex(Point(centre.x(), centre.y(), centre.z())));
+      } else {
+        for (int j = 0; j < sides; ++j) {
+          const double a = 2.0 * kPi * j / sides;
+          const Eigen::Vector3d p = centre + radius * q / annuli * (std::cos(a) * u + std::sin(a) * v);
+          inner.push_back(mesh.add_vertex(Point(p.x(), p.y(), p.z())));
+        }
+      }
+      for (int j = 0; j < sides; ++j) {
+        const std::size_t j0 = std::size_t(j), j1 = std::size_t((j + 1) % sides);
+        triangle(inner[j0], outer[j1], outer[j0]);
+        if (q > 0) triangle(inner[j0], inner[j1], outer[j1]);
+      }
+      outer = std::move(inner);
+    }
+  }
+  if (!PMP::is_outward_oriented(mesh)) PMP::reverse_face_orientations(mesh);
+  return mesh;
+}
+
+}  // namespace
+
+PanelMesh panel_members_component(const MembersGeometry& geometry, const Component& component) {
+  std::vector<Solid> solids;
+  double extent = 1.0;
+  for (const auto& m : geometry.members) {
+    const Solid s = solid_of(m, component.position);
+    // Wholly above the water: nothing of it is wetted.
+    const double sine = std::sqrt(std::max(0.0, 1.0 - s.axis.z() * s.axis.z()));
+    const double lowest =
+        std::min(s.from.z() - s.radius_from * sine, s.from.z() + s.length * s.axis.z() - s.radius_to * sine);
+    extent = std::max({extent, s.from.norm() + s.length, s.largest_radius()});
+    if (lowest < 0.0) solids.push_back(s);
+  }
+  const std::string label = fmt::format("{}: component '{}'", component.where, component.name);
+  if (solids.empty()) throw GeometryError(label + ": no member reaches below the waterline (z < 0)");
+  const double tolerance = 1e-7 * extent;
+  solids = prepared_solids(std::move(solids), 1e-6 * extent);
+  // Each member's panel size: the component's panel_size, or less so that its circumference has at
+  // least panels_per_circumference panels.
+  const auto size_of = [&](const Solid& s) {
+    return std::min(component.panel_size, 2.0 * kPi * s.largest_radius() / geometry.panels_per_circumference);
+  };
+  const auto sides_of = [&](const Solid& s) {
+    return std::max(geometry.panels_per_circumference,
+                    static_cast<int>(std::ceil(2.0 * kPi * s.largest_radius() / size_of(s) - 1e-9)));
+  };
+  SurfaceMesh body;
+  std::set<std::array<double, 3>> kept;  // the tessellations' ring vertices and the seams'
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    const Solid& s = solids[i];
+    // Along a slender member panels may be up to three times longer than around it.
+    SurfaceMesh part = frustum_mesh(s, sides_of(s), size_of(s), std::min(component.panel_size, 3.0 * size_of(s)));
+    for (auto v : part.vertices()) {
+      const auto& p = part.point(v);
+      if (part.degree(v) != std::size_t(sides_of(s))) kept.insert({p.x(), p.y(), p.z()});  // not a cap centre
+    }
+    if (i == 0) {
+      body = std::move(part);
+      continue;
+    }
+    bool valid = false;
+    try {
+      // The seams (the intersection polylines) are marked, to stay sharp edges in the remeshing.
+      auto seam = body.add_property_map<SurfaceMesh::Edge_index, bool>("e:seam", false).first;
+      valid = PMP::corefine_and_compute_union(body, part, body, CGAL::parameters::edge_is_constrained_map(seam),
+                                              CGAL::parameters::default_values(),
+                                              CGAL::parameters::edge_is_constrained_map(seam));
+    } catch (const std::exception& e) {
+      throw GeometryError(fmt::format("{}: the union with the member of {} failed ({})", label, s.where, e.what()));
+    }
+    if (!valid) {
+      throw GeometryError(fmt::format("{}: the union with the member of {} is not a valid surface", label, s.where));
+    }
+  }
+  const auto nearest = [&](const Eigen::Vector3d& x) {
+    std::size_t index = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < solids.size(); ++i) {
+      const double d = solids[i].distance(x);
+      if (d < best) {
+        best = d;
+        index = i;
+      }
+    }
+    return index;
+  };
+  // The members keep their tessellation (equal-area rings, squarish panels, rings on the caps) and
+  // the union its seams: only the caps' centres and the waterline are remeshed, each face to the size of the
+  // member whose surface is nearest, its vertices put back onto that member's equal-area surface
+  // (not onto the facets of its tessellation, whose creases remeshed panels would cut), waterline
+  // vertices on z = 0.
+  // Onto the nearest surface of the union: the nearest projection onto a member that no other
+  // member contains, or, where each lies inside another (at a seam), onto the seam of the two
+  // nearest members (alternating projections).
+  const auto onto = [&](std::size_t i, const Eigen::Vector3d& x) {
+    return solids[i].project(x, equal_area_factor(sides_of(solids[i])));
+  };
+  const auto onto_union = [&](const Eigen::Vector3d& x) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = 0; i < solids.size(); ++i) order.emplace_back((onto(i, x) - x).norm(), i);
+    std::sort(order.begin(), order.end());
+    for (const auto& [distance, i] : order) {
+      const Eigen::Vector3d p = onto(i, x);
+      bool covered = false;
+      for (std::size_t j = 0; j < solids.size() && !covered; ++j) {
+        covered = j != i && solids[j].contains(p, 1e-6 * solids[j].largest_radius());
+      }
+      if (!covered) return p;
+    }
+    Eigen::Vector3d p = x;
+    if (order.size() < 2) return p;
+    for (int pass = 0; pass < 20; ++pass) p = onto(order[1].second, onto(order[0].second, p));
+    return p;
+  };
+  // A vertex on the waterline stays on it.
+  const auto project = [&](const Eigen::Vector3d& x) {
+    Eigen::Vector3d p = x;
+    const bool waterline = std::abs(x.z()) < tolerance;
+    for (int pass = 0; pass < (waterline ? 4 : 1); ++pass) {
+      p = onto_union(p);
+      if (waterline) p.z() = 0.0;
+    }
+    return p;
+  };
+  if (const auto seam = body.property_map<SurfaceMesh::Edge_index, bool>("e:seam"); seam.second) {
+    for (auto e : body.edges()) {
+      if (!seam.first[e]) continue;
+      for (auto v : {body.vertex(e, 0), body.vertex(e, 1)}) {
+        const auto& p = body.point(v);
+        kept.insert({p.x(), p.y(), p.z()});
+      }
+    }
+  }
+  const auto is_kept = [&](const Eigen::Vector3d& x) { return kept.count({x.x(), x.y(), x.z()}) > 0; };
+  return wetted_panels(body, {[&](const Eigen::Vector3d& x) { return size_of(solids[nearest(x)]); }, project, is_kept},
+                       label, tolerance);
 }
 
 }  // namespace meshes

@@ -37,6 +37,43 @@ void require_top_above_bottom(const ConfigNode& node, double z_top, double z_bot
   if (!(z_top > z_bottom)) node.fail(fmt::format("z_top ({}) must be above z_bottom ({})", z_top, z_bottom));
 }
 
+MembersGeometry parse_members(const ConfigNode& node) {
+  MembersGeometry g;
+  if (node.has("panels_per_circumference")) {
+    const double n = node.positive("panels_per_circumference");
+    if (n < 3.0 || n != std::floor(n) || n > 1000.0) {
+      node.child("panels_per_circumference").fail("expected a whole number from 3 to 1000");
+    }
+    g.panels_per_circumference = static_cast<int>(n);
+  }
+  const ConfigNode list = node.child("members");
+  if (!list.is_sequence() || list.size() == 0) list.fail("expected a list of members ({from, to, diameter})");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const ConfigNode m = list.element(i);
+    if (!m.is_map()) m.fail("expected a member {from: [x, y, z], to: [x, y, z], diameter: D}");
+    m.allow_only({"from", "to", "diameter", "diameter_from", "diameter_to"});
+    Member member;
+    member.where = m.where();
+    member.from = m.vector3("from");
+    member.to = m.vector3("to");
+    if (!((member.to - member.from).norm() > 1e-9 * (1.0 + member.from.norm()))) {
+      m.fail("'from' and 'to' are the same point");
+    }
+    if (m.has("diameter")) {
+      for (const char* key : {"diameter_from", "diameter_to"}) {
+        if (m.has(key)) m.child(key).fail("give either diameter or diameter_from and diameter_to");
+      }
+      member.diameter_from = member.diameter_to = m.positive("diameter");
+    } else {
+      if (!m.has("diameter_from") && !m.has("diameter_to")) m.fail("a member needs a diameter");
+      member.diameter_from = m.positive("diameter_from");
+      member.diameter_to = m.positive("diameter_to");
+    }
+    g.members.push_back(member);
+  }
+  return g;
+}
+
 Geometry parse_geometry(const ConfigNode& node) {
   const auto type = node.string("type");
   if (type == "cylinder") {
@@ -78,8 +115,12 @@ Geometry parse_geometry(const ConfigNode& node) {
     }
     return file;
   }
-  node.child("type").fail(
-      fmt::format("unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere or file)", type));
+  if (type == "members") {
+    node.allow_only({"type", "members", "panels_per_circumference"});
+    return parse_members(node);
+  }
+  node.child("type").fail(fmt::format(
+      "unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere, file or members)", type));
 }
 
 Eigen::Vector3d unit_axis(const ConfigNode& joint) {

@@ -117,7 +117,8 @@ const Target& target(const std::string& name) {
 }
 
 bool run(const Target& target, const std::uint8_t* data, std::size_t size, std::string* refusal) {
-  const auto file = scratch() / (target.name + target.extension);
+  // Not the name of a file another target's reader needs beside it (substructure.yaml, mesh.tags).
+  const auto file = scratch() / ("fuzzed-" + target.name + target.extension);
   std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {
     target.read(file);

@@ -1,4 +1,4 @@
-foreach(topic primitives hydrostatics cad mesh_io symmetry embree_queries substructure config cli sha256)
+foreach(topic primitives hydrostatics cad members mesh_io symmetry embree_queries substructure config cli sha256)
   project_test(test_meshes_${topic} test_${topic}.cpp)
   target_link_libraries(test_meshes_${topic} PRIVATE meshes fmt::fmt)
 endforeach()

@@ -30,6 +30,10 @@ struct CadProcessing {
 /// clips at z = 0, orients normals out of the body and remeshes isotropically to `panel_size`.
 PanelMesh process_cad_mesh(const TriangleSoup& soup, const CadProcessing& settings);
 
+/// The wetted mesh of a `members` component: the union of its members, clipped at z = 0 and
+/// remeshed, each member's faces to min(panel_size, πD/panels_per_circumference).
+PanelMesh panel_members_component(const MembersGeometry& geometry, const Component& component);
+
 /// The wetted mesh of a `file` component: .gdf taken as it is, any other format processed.
 PanelMesh panel_file_component(const FileGeometry& file, const Component& component);
 

@@ -40,7 +40,19 @@ struct FileGeometry {
   double scale = 1.0;
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
 };
-using Geometry = std::variant<RevolutionGeometry, BoxGeometry, SphereGeometry, FileGeometry>;
+/// A cylinder or cone between two points, closed at both ends (a HydroDyn member). Local, m.
+struct Member {
+  Eigen::Vector3d from = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+  double diameter_from = 0.0, diameter_to = 0.0;
+  std::string where;  ///< file:line of the member, for later error messages
+};
+/// Members meshed as one watertight solid: their union (CGAL corefinement), clipped at z = 0 and
+/// remeshed with panels that follow each member's diameter (members.cpp).
+struct MembersGeometry {
+  std::vector<Member> members;
+  int panels_per_circumference = 16;  ///< the floor: a member's panels are ≤ πD/this
+};
+using Geometry = std::variant<RevolutionGeometry, BoxGeometry, SphereGeometry, FileGeometry, MembersGeometry>;
 
 /// How a curved surface is approximated by flat panels.
 enum class Discretization {
