@@ -6,6 +6,7 @@ add_library(meshes
   src/cad_import.cpp
   src/config.cpp
   src/embree_queries.cpp
+  src/hydrodyn.cpp
   src/hydrostatics.cpp
   src/json.cpp
   src/mesh.cpp

@@ -9,6 +9,7 @@ components:
   - name: platform
     geometry:
       type: members
+      panels_per_circumference: 12      # 1.6 m pontoons: 0.42 m around, up to 1.26 m along
       members:
         - {from: [0, 0, -20], to: [0, 0, 10], diameter: 6.5}   # main column
         - {from: [14.43376, 25, -14], to: [14.43376, 25, 12], diameter: 12}   # upper column 1
@@ -35,7 +36,7 @@ components:
         - {from: [1.625, 2.815, -16.2], to: [11.43376, 19.80385, 9.13], diameter: 1.6}   # cross brace 1
         - {from: [-3.25, 0, -16.2], to: [-22.87, 0, 9.13], diameter: 1.6}   # cross brace 2
         - {from: [1.625, -2.815, -16.2], to: [11.43376, -19.80385, 9.13], diameter: 1.6}   # cross brace 3
-    panel_size: 2.0
+    panel_size: 3.0                   # the columns' and heave plates' panels
     mass: 1.3473e7                    # Robertson et al. 2014, table 3-1 (kg)
     cog: [0, 0, -13.46]
     inertia: [6.827e9, 6.827e9, 1.226e10, 0, 0, 0]

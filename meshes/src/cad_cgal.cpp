@@ -8,11 +8,14 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -170,6 +173,15 @@ PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std
       PMP::isotropic_remeshing(patch, size, mesh, parameters);
     }
   }
+  // Corefinement leaves needles and caps where two tessellations cross almost at a vertex (edges
+  // of 1e-9 m): collapsed or flipped away (edges below 1e-4 of the smallest panel size, angles
+  // beyond 179°, needles 1,000 times longer than wide).
+  double smallest = std::numeric_limits<double>::infinity();
+  for (double size : sizes) smallest = std::min(smallest, size);
+  if (std::isfinite(smallest)) {
+    PMP::experimental::remove_almost_degenerate_faces(mesh, std::cos(179.0 * 3.14159265358979323846 / 180.0), 1000.0,
+                                                      1e-4 * smallest);
+  }
   if (projection) {
     // Collapses keep one end of a waterline edge where it was (on the clipped facets, inside the
     // surface the projection describes): every waterline vertex goes onto that surface.
@@ -190,7 +202,44 @@ PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std
     index[v] = static_cast<int>(result.vertices.size());
     result.vertices.emplace_back(p.x(), p.y(), std::abs(p.z()) < tolerance ? 0.0 : p.z());
   }
+  // Two kept triangles that split one planar quad of a tessellation (across the longest edge of
+  // both, the fourth vertex in the plane of the first) become that quad again.
+  const auto point = [&](SurfaceMesh::Vertex_index v) {
+    const auto& p = mesh.point(v);
+    return Eigen::Vector3d(p.x(), p.y(), p.z());
+  };
+  const auto longest = [&](SurfaceMesh::Halfedge_index h) {
+    SurfaceMesh::Halfedge_index best = h;
+    for (auto g : halfedges_around_face(h, mesh)) {
+      const double length = (point(mesh.target(g)) - point(mesh.source(g))).squaredNorm();
+      if (length > (point(mesh.target(best)) - point(mesh.source(best))).squaredNorm()) best = g;
+    }
+    return best;
+  };
+  std::set<SurfaceMesh::Face_index> merged;
   for (auto f : mesh.faces()) {
+    if (merged.count(f)) continue;
+    if (kept_vertex && !remeshed[f]) {
+      const auto h = longest(mesh.halfedge(f));
+      const auto g = mesh.face(mesh.opposite(h));
+      if (g != SurfaceMesh::null_face() && !remeshed[g] && !merged.count(g) &&
+          longest(mesh.opposite(h)) == mesh.opposite(h)) {
+        const Eigen::Vector3d a = point(mesh.source(h)), b = point(mesh.target(h)),
+                              c = point(mesh.target(mesh.next(h)));
+        const Eigen::Vector3d d = point(mesh.target(mesh.next(mesh.opposite(h))));
+        const Eigen::Vector3d normal = (b - a).cross(c - a);
+        if (std::abs(normal.normalized().dot(d - a)) < 1e-9 * (b - a).norm()) {
+          // a → d → b → c, the orientation of f.
+          Panel quad;
+          quad.vertex = {index[mesh.source(h)], index[mesh.target(mesh.next(mesh.opposite(h)))], index[mesh.target(h)],
+                         index[mesh.target(mesh.next(h))]};
+          result.panels.push_back(quad);
+          merged.insert(f);
+          merged.insert(g);
+          continue;
+        }
+      }
+    }
     Panel panel;
     int corner = 0;
     for (auto v : vertices_around_face(mesh.halfedge(f), mesh)) {

@@ -9,6 +9,7 @@
 
 #include "meshes/error.hpp"
 #include "meshes/files.hpp"
+#include "meshes/hydrodyn.hpp"
 
 namespace meshes {
 
@@ -37,15 +38,18 @@ void require_top_above_bottom(const ConfigNode& node, double z_top, double z_bot
   if (!(z_top > z_bottom)) node.fail(fmt::format("z_top ({}) must be above z_bottom ({})", z_top, z_bottom));
 }
 
+int panels_per_circumference(const ConfigNode& node) {
+  if (!node.has("panels_per_circumference")) return MembersGeometry{}.panels_per_circumference;
+  const double n = node.positive("panels_per_circumference");
+  if (n < 3.0 || n != std::floor(n) || n > 1000.0) {
+    node.child("panels_per_circumference").fail("expected a whole number from 3 to 1000");
+  }
+  return static_cast<int>(n);
+}
+
 MembersGeometry parse_members(const ConfigNode& node) {
   MembersGeometry g;
-  if (node.has("panels_per_circumference")) {
-    const double n = node.positive("panels_per_circumference");
-    if (n < 3.0 || n != std::floor(n) || n > 1000.0) {
-      node.child("panels_per_circumference").fail("expected a whole number from 3 to 1000");
-    }
-    g.panels_per_circumference = static_cast<int>(n);
-  }
+  g.panels_per_circumference = panels_per_circumference(node);
   const ConfigNode list = node.child("members");
   if (!list.is_sequence() || list.size() == 0) list.fail("expected a list of members ({from, to, diameter})");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -119,8 +123,17 @@ Geometry parse_geometry(const ConfigNode& node) {
     node.allow_only({"type", "members", "panels_per_circumference"});
     return parse_members(node);
   }
+  if (type == "hydrodyn") {
+    node.allow_only({"type", "path", "panels_per_circumference"});
+    const auto path = node.path("path");
+    if (!meshes::is_file(path)) node.child("path").fail(fmt::format("file '{}' does not exist", path.string()));
+    MembersGeometry g = read_hydrodyn_members(path);
+    g.panels_per_circumference = panels_per_circumference(node);
+    return g;
+  }
   node.child("type").fail(fmt::format(
-      "unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere, file or members)", type));
+      "unknown geometry type '{}' (expected cylinder, frustum, revolution, box, sphere, file, members or hydrodyn)",
+      type));
 }
 
 Eigen::Vector3d unit_axis(const ConfigNode& joint) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "meshes/build.hpp"
 #include "meshes/embree_queries.hpp"
 #include "meshes/error.hpp"
+#include "meshes/hydrodyn.hpp"
 #include "meshes/hydrostatics.hpp"
 
 namespace {
@@ -194,6 +196,92 @@ TEST(Members, Oc4SemiFromItsHydroDynMembers) {
               mesh.panel_count(), h.volume, 100.0 * (h.volume / 13917.0 - 1.0),
               100.0 * (h.waterplane_area / area - 1.0), 100.0 * (h.waterplane_ixx / ixx - 1.0),
               100.0 * (h.waterplane_iyy / iyy - 1.0));
+}
+
+}  // namespace
+
+namespace {
+
+// HydroDyn's own tables (type: hydrodyn). The OC3-Hywind spar of OpenFAST's regression deck in
+// ../shared (three members: 9.4 m to z = −12 m, a taper, 6.5 m through the waterline): its volume is
+// Jonkman 2010's (NREL/TP-500-47535) 8,029 m³ (π/3 of the frustum's r² + rR + R² exact: 8,029.21).
+TEST(Members, Oc3SparFromItsHydroDynFile) {
+  const auto deck = test::shared_data() / "oc3/openfast-inputs/NRELOffshrBsline5MW_OC3Hywind_HydroDyn.dat";
+  if (test::shared_data().empty()) GTEST_SKIP() << "../shared/data is absent";
+  const auto s = test::substructure_from(
+      "name: oc3\nwater: {depth: 320}\ncomponents:\n  - name: spar\n"
+      "    geometry: {type: hydrodyn, path: " +
+      deck.string() + "}\n    panel_size: 2\n");
+  const auto& g = std::get<meshes::MembersGeometry>(s.components[0].geometry);
+  ASSERT_EQ(g.members.size(), 3U);
+  EXPECT_EQ(g.members[1].diameter_from, 9.4);
+  EXPECT_EQ(g.members[1].diameter_to, 6.5);
+  const double exact =
+      kPi * 4.7 * 4.7 * 108.0 + kPi * 8.0 / 3.0 * (4.7 * 4.7 + 4.7 * 3.25 + 3.25 * 3.25) + kPi * 3.25 * 3.25 * 4.0;
+  EXPECT_NEAR(volume(meshes::panel_component(s.components[0])), exact, 0.002 * exact);
+}
+
+// The tables of an OpenFAST 4 deck (MSecGeom, MSpinOrient, … beside PropPot; comments after the
+// rows), the columns found by name; a member not modelled by potential flow left out; one sentence
+// with the line for what is wrong.
+TEST(Members, HydroDynTablesAreReadAsTheyAre) {
+  const auto dir = test::scratch_dir("hydrodyn");
+  const std::string deck =
+      "------- HydroDyn Input File --------------------------------------------\n"
+      "---------------------- MEMBER JOINTS -------------------------------------------\n"
+      "             3   NJoints        - Number of joints (-)\n"
+      "JointID   Jointxi     Jointyi     Jointzi  JointAxID   JointOvrlp\n"
+      "   (-)     (m)         (m)         (m)        (-)       (switch)\n"
+      "    1     0.00000     0.00000   -20.00000      1            0\n"
+      "    2     0.00000     0.00000    10.00000      1            0\n"
+      "    3    10.00000     0.00000   -10.00000      1            0\n"
+      "---------------------- CYLINDRICAL MEMBER CROSS-SECTION PROPERTIES -------------\n"
+      "             2   NPropSetsCyl   - Number of cylindrical member property sets (-)\n"
+      "PropSetID    PropD         PropThck\n"
+      "   (-)        (m)            (m)\n"
+      "    1        6.50000        0.03000          ! Main Column\n"
+      "    2        1.60000        0.01750          ! Pontoon\n"
+      "-------------------- MEMBERS -------------------------------------------------\n"
+      "             2   NMembers       - Number of members (-)\n"
+      "MemberID  MJointID1  MJointID2  MPropSetID1  MPropSetID2  MSecGeom  MSpinOrient  MDivSize  MCoefMod  "
+      "MHstLMod  PropPot\n"
+      "  (-)        (-)        (-)         (-)          (-)      (switch)     (deg)       (m)      (switch)  "
+      "(switch)  (flag)\n"
+      "    1         1          2           1            1          1           0         1.0       1         "
+      "1       TRUE    ! Main Column\n"
+      "    2         1          3           2            2          1           0         1.0       1         "
+      "1       FALSE   ! Brace (Morison)\n"
+      "---------------------- FILLED MEMBERS ------------------------------------------\n";
+  std::ofstream(dir / "hd.dat") << deck;
+  const auto g = meshes::read_hydrodyn_members(dir / "hd.dat");
+  ASSERT_EQ(g.members.size(), 1U);
+  EXPECT_EQ(g.members[0].from, Eigen::Vector3d(0, 0, -20));
+  EXPECT_EQ(g.members[0].to, Eigen::Vector3d(0, 0, 10));
+  EXPECT_EQ(g.members[0].diameter_from, 6.5);
+  EXPECT_NE(g.members[0].where.find("hd.dat:19 (member 1)"), std::string::npos) << g.members[0].where;
+  const std::pair<std::pair<std::string, std::string>, std::string> bad[] = {
+      {{"TRUE    ! Main Column", "maybe   ! Main Column"},
+       "bad.dat:19: PropPot: expected TRUE or FALSE, found 'maybe'"},
+      {{"    1         1          2           1", "    1         1          7           1"},
+       "bad.dat:19: MJointID2 7 is not in the MEMBER JOINTS table"},
+      {{"          1           0         1.0       1         1       TRUE",
+        "          2           0         1.0       1         1       TRUE"},
+       "bad.dat:19: member 1 is not circular"},
+      {{"    1        6.50000", "    1        abc"}, "bad.dat:13: PropD: expected a number, found 'abc'"},
+      {{"-------------------- MEMBERS ----", "-------------------- MEMBRES ----"}, "no MEMBERS table"},
+      {{"FALSE   ! Brace", "TRUE    ! Brace"}, ""},  // both members: accepted
+  };
+  for (const auto& [change, message] : bad) {
+    std::ofstream(dir / "bad.dat") << test::replaced(deck, change.first, change.second);
+    try {
+      const auto read = meshes::read_hydrodyn_members(dir / "bad.dat");
+      EXPECT_TRUE(message.empty()) << message;
+      EXPECT_EQ(read.members.size(), 2U);
+    } catch (const meshes::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_FALSE(message.empty()) << e.what();
+    }
+  }
 }
 
 }  // namespace
