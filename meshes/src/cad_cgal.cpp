@@ -317,9 +317,9 @@ Solid solid_of(const Member& m, const Eigen::Vector3d& position) {
 }
 
 // HydroDyn splits a column where other members join it, and its joints lie on the surfaces they
-// meet: chains of collinear members of one diameter become one member, and an end that lies on or
-// in another member is carried into it (by up to half its radius, while its rim stays inside),
-// so that no two surfaces merely touch: corefinement wants crossings, not contacts.
+// meet: chains of collinear members of one diameter become one member, and a cylinder's end that
+// lies on or in another member is carried into it (by up to half its radius, while its rim stays
+// inside), so that no two surfaces merely touch: corefinement wants crossings, not contacts.
 std::vector<Solid> prepared_solids(std::vector<Solid> solids, double tolerance) {
   for (bool merged = true; merged;) {
     merged = false;
@@ -343,30 +343,23 @@ std::vector<Solid> prepared_solids(std::vector<Solid> solids, double tolerance) 
   }
   std::vector<Solid> extended = solids;
   for (std::size_t i = 0; i < solids.size(); ++i) {
+    const Solid& s = solids[i];
+    // A cone is left as it is: stretching it would change its radius along the wetted part.
+    if (std::abs(s.radius_from - s.radius_to) > tolerance) continue;
     for (int end : {0, 1}) {
-      const Solid& s = solids[i];
       const Eigen::Vector3d at = end == 0 ? s.from : Eigen::Vector3d(s.from + s.length * s.axis);
       for (std::size_t j = 0; j < solids.size(); ++j) {
         if (j == i || !(solids[j].distance(at) <= tolerance || solids[j].contains(at, 0.0))) continue;
-        const double radius = end == 0 ? s.radius_from : s.radius_to;
-        for (double step = 0.5 * radius; step > 0.05 * radius; step *= 0.5) {
+        for (double step = 0.5 * s.radius_from; step > 0.05 * s.radius_from; step *= 0.5) {
           Solid longer = s;
           longer.length += step;
           if (end == 0) longer.from -= step * s.axis;
-          // The extension keeps the end's radius (a tapered member is extended as a cylinder).
-          longer.radius_from = s.radius_from;
-          longer.radius_to = s.radius_to;
-          const double t = end == 0 ? 0.0 : longer.length;
           bool inside = true;
-          for (const auto& p : longer.rim(t, 24)) inside = inside && solids[j].contains(p, 1e-3 * radius);
+          for (const auto& p : longer.rim(end == 0 ? 0.0 : longer.length, 24))
+            inside = inside && solids[j].contains(p, 1e-3 * s.radius_from);
           if (!inside) continue;
-          Solid& e = extended[i];
-          if (end == 0) {
-            e.from -= step * s.axis;
-          }
-          e.length += step;
-          // Keep the taper over the original length: the extension is a cylinder of the end radius,
-          // approximated by stretching the cone slightly (the part inside j is not wetted).
+          if (end == 0) extended[i].from -= step * s.axis;
+          extended[i].length += step;
           break;
         }
         break;
