@@ -130,15 +130,15 @@ double piece_length(double a, double h, double R, double k0) {
 // r) is taken out over a window [p − w, p + w], whose PV integral r PV∫ g/(k − p) =
 // r ∫₀^w (g(p + t) − g(p − t))/t dt is a sum over nodes p ± t too.
 // At ω = 0 (K = 0) both families grow like 1/(kh) as k → 0 (the divergent (2/h) ln(1/k₀) of G): each
-// has e^{−2kh}/(kh) taken out, with its weights in `regularization`, whose integrals return as the
-// constant zero_frequency_constant.
+// has e^{−2kh}/(kh) taken out; `regularization` is the rule's sum of that (independent of R, s, d),
+// and its integral returns as the constant zero_frequency_constant.
 struct WavenumberRule {
-  std::vector<double> k, surface_weight, image_weight, regularization;
-  void add(double node, double surface, double image, double regular = 0.0) {
+  std::vector<double> k, surface_weight, image_weight;
+  double regularization = 0.0;
+  void add(double node, double surface, double image) {
     k.push_back(node);
     surface_weight.push_back(surface);
     image_weight.push_back(image);
-    regularization.push_back(regular);
   }
 };
 
@@ -218,7 +218,8 @@ WavenumberRule wavenumber_rule(double K, double h, double k0, double pole_factor
       surface -= p.surface_residue / (k - p.at);
       image -= p.image_residue / (k - p.at);
     }
-    rule.add(k, weight * surface, weight * image, zero ? weight * decay / (k * h) : 0.0);
+    rule.add(k, weight * surface, weight * image);
+    if (zero) rule.regularization += weight * decay / (k * h);
   });
   for (const Pole& p : poles) {
     for (std::size_t q = 0; q < kRule.node.size(); ++q) {
@@ -275,9 +276,6 @@ class FiniteDepthTable {
       : radial_{0.0, radius * radius, 2}, sum_{-2.0 * h, 0.0, 4}, difference_{0.0, h * h, 2} {
     const WavenumberRule rule = wavenumber_rule(K, h, k0, pole_factor, radius);
     const std::size_t count = rule.k.size();
-    // ω = 0: each family less e^{−2kh}/(kh), without J₀ (it is a constant).
-    double regularization = 0.0;
-    for (double r : rule.regularization) regularization += r;
     for (int pv = 0; pv < radial_.patches; ++pv) {
       // J₀(kR) and (1/R) ∂J₀(kR)/∂R = −k J₁(kR)/R at the R nodes (R > 0: the nodes are interior).
       const auto squares = radial_.nodes(pv);
@@ -292,7 +290,7 @@ class FiniteDepthTable {
       // Σₘ over the rule of the R factors times the vertical factors (value, derivative) at each node.
       const auto tabulate = [&](const std::vector<double>& vertical, const std::vector<double>& vertical_derivative) {
         Patch samples{};
-        for (auto& sample : samples) sample[0] = -regularization;
+        for (auto& sample : samples) sample[0] = -rule.regularization;  // ω = 0: less e^{−2kh}/(kh), without J₀
         for (std::size_t m = 0; m < count; ++m) {
           for (int a = 0; a < kTableNodes; ++a) {
             const double j = bessel[m * kTableNodes + a], jr = bessel_radial[m * kTableNodes + a];

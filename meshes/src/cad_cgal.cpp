@@ -17,6 +17,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <set>
 
 #include "meshes/cad.hpp"
@@ -179,7 +180,7 @@ PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std
   double smallest = std::numeric_limits<double>::infinity();
   for (double size : sizes) smallest = std::min(smallest, size);
   if (std::isfinite(smallest)) {
-    PMP::experimental::remove_almost_degenerate_faces(mesh, std::cos(179.0 * 3.14159265358979323846 / 180.0), 1000.0,
+    PMP::experimental::remove_almost_degenerate_faces(mesh, std::cos(179.0 * std::numbers::pi / 180.0), 1000.0,
                                                       1e-4 * smallest);
   }
   if (projection) {
@@ -255,7 +256,7 @@ PanelMesh wetted_panels(SurfaceMesh& mesh, const Remeshing& remeshing, const std
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 
 // A member as a solid: its axis, length and radii (in the global frame).
 struct Solid {
@@ -457,23 +458,26 @@ PanelMesh panel_members_component(const MembersGeometry& geometry, const Compone
   const double tolerance = 1e-7 * extent;
   solids = prepared_solids(std::move(solids), 1e-6 * extent);
   // Each member's panel size: the component's panel_size, or less so that its circumference has at
-  // least panels_per_circumference panels.
-  const auto size_of = [&](const Solid& s) {
-    return std::min(component.panel_size, 2.0 * kPi * s.largest_radius() / geometry.panels_per_circumference);
-  };
-  const auto sides_of = [&](const Solid& s) {
-    return std::max(geometry.panels_per_circumference,
-                    static_cast<int>(std::ceil(2.0 * kPi * s.largest_radius() / size_of(s) - 1e-9)));
-  };
+  // least panels_per_circumference panels; its sides, and the equal-area factor of its polygons.
+  std::vector<double> size, factor;
+  std::vector<int> sides;
+  for (const Solid& s : solids) {
+    size.push_back(std::min(component.panel_size, 2.0 * kPi * s.largest_radius() / geometry.panels_per_circumference));
+    sides.push_back(std::max(geometry.panels_per_circumference,
+                             static_cast<int>(std::ceil(2.0 * kPi * s.largest_radius() / size.back() - 1e-9))));
+    factor.push_back(equal_area_factor(sides.back()));
+  }
   SurfaceMesh body;
   std::set<std::array<double, 3>> kept;  // the tessellations' ring vertices and the seams'
   for (std::size_t i = 0; i < solids.size(); ++i) {
     const Solid& s = solids[i];
     // Along a slender member panels may be up to three times longer than around it.
-    SurfaceMesh part = frustum_mesh(s, sides_of(s), size_of(s), std::min(component.panel_size, 3.0 * size_of(s)));
+    SurfaceMesh part = frustum_mesh(s, sides[i], size[i], std::min(component.panel_size, 3.0 * size[i]));
+    const Eigen::Vector3d to = s.from + s.length * s.axis;
     for (auto v : part.vertices()) {
       const auto& p = part.point(v);
-      if (part.degree(v) != std::size_t(sides_of(s))) kept.insert({p.x(), p.y(), p.z()});  // not a cap centre
+      const Eigen::Vector3d x(p.x(), p.y(), p.z());
+      if (x != s.from && x != to) kept.insert({p.x(), p.y(), p.z()});  // not a cap's centre
     }
     if (i == 0) {
       body = std::move(part);
@@ -506,16 +510,13 @@ PanelMesh panel_members_component(const MembersGeometry& geometry, const Compone
     return index;
   };
   // The members keep their tessellation (equal-area rings, squarish panels, rings on the caps) and
-  // the union its seams: only the caps' centres and the waterline are remeshed, each face to the size of the
-  // member whose surface is nearest, its vertices put back onto that member's equal-area surface
-  // (not onto the facets of its tessellation, whose creases remeshed panels would cut), waterline
-  // vertices on z = 0.
-  // Onto the nearest surface of the union: the nearest projection onto a member that no other
+  // the union its seams: only the caps' centres and the waterline are remeshed, each face to the
+  // size of the member whose surface is nearest, its vertices put back onto the union's equal-area
+  // surface (not onto the facets of the tessellation, whose creases remeshed panels would cut),
+  // waterline vertices on z = 0. Onto the union: the nearest projection onto a member that no other
   // member contains, or, where each lies inside another (at a seam), onto the seam of the two
   // nearest members (alternating projections).
-  const auto onto = [&](std::size_t i, const Eigen::Vector3d& x) {
-    return solids[i].project(x, equal_area_factor(sides_of(solids[i])));
-  };
+  const auto onto = [&](std::size_t i, const Eigen::Vector3d& x) { return solids[i].project(x, factor[i]); };
   const auto onto_union = [&](const Eigen::Vector3d& x) {
     std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t i = 0; i < solids.size(); ++i) order.emplace_back((onto(i, x) - x).norm(), i);
@@ -553,8 +554,9 @@ PanelMesh panel_members_component(const MembersGeometry& geometry, const Compone
     }
   }
   const auto is_kept = [&](const Eigen::Vector3d& x) { return kept.count({x.x(), x.y(), x.z()}) > 0; };
-  return wetted_panels(body, {[&](const Eigen::Vector3d& x) { return size_of(solids[nearest(x)]); }, project, is_kept},
-                       label, tolerance);
+  // wetted_panels keeps the seams marked "e:seam" as sharp edges.
+  return wetted_panels(body, {[&](const Eigen::Vector3d& x) { return size[nearest(x)]; }, project, is_kept}, label,
+                       tolerance);
 }
 
 }  // namespace meshes

@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "meshes/error.hpp"
-#include "meshes/files.hpp"
 
 namespace meshes {
 

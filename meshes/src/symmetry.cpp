@@ -88,11 +88,16 @@ MirrorMatch match_mirror(const PanelMesh& mesh, int axis, double tolerance) {
   return match;
 }
 
+// Mirror images agree to 1e-7 of the body's size.
+double symmetry_tolerance(const PanelMesh& mesh) {
+  const auto [lo, hi] = mesh.bounds();
+  return 1e-7 * std::max(1.0, (hi - lo).norm());
+}
+
 }  // namespace
 
 std::string symmetry_failure(const PanelMesh& whole, const Eigen::Vector3d& reference_point, int axis) {
-  const auto [lo, hi] = whole.bounds();
-  const double tolerance = 1e-7 * std::max(1.0, (hi - lo).norm());
+  const double tolerance = symmetry_tolerance(whole);
   if (std::abs(reference_point[axis]) > tolerance)
     return fmt::format("the reference point is {:.4g} m off the plane", reference_point[axis]);
   return match_mirror(whole, axis, tolerance).failure;
@@ -108,8 +113,7 @@ PanelMesh reduce_by_symmetry(const PanelMesh& whole, SymmetryPlanes planes) {
     return !((planes.xz && centroid.y() < 0.0) || (planes.yz && centroid.x() < 0.0));
   });
   reduced.symmetry = planes;
-  const auto [lo, hi] = whole.bounds();
-  const double tolerance = 1e-7 * std::max(1.0, (hi - lo).norm());
+  const double tolerance = symmetry_tolerance(whole);
   for (auto [used, axis] : {std::pair{planes.yz, 0}, std::pair{planes.xz, 1}}) {
     auto& map = reduced.mirror_components[std::size_t(axis)];
     map.clear();

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "meshes/config.hpp"
@@ -34,7 +35,7 @@ inline std::string three_columns_yaml() {
   const char* names[] = {"column_60", "column_180", "column_300"};
   const double angles[] = {60.0, 180.0, 300.0};
   for (int k = 0; k < 3; ++k) {
-    const double a = angles[k] * 3.141592653589793 / 180.0;
+    const double a = angles[k] * std::numbers::pi / 180.0;
     char position[96];
     std::snprintf(position, sizeof position, "[%.17g, %.17g, 0]", 15.0 * std::cos(a), 15.0 * std::sin(a));
     yaml += std::string("  - name: ") + names[k] +
